@@ -108,10 +108,10 @@ class BearingComponent(Component):
         b = self.bearing
         profile = SpeedProfile.constant(0.0, 1.0)  # prescribed drive; the speed is set every step
         self.S, soff, ooff = pack_system(None, [b], [], profile, 0.0, model.gravity)
-        self.scal = self.S[12]
-        self.ext = self.S[14]
-        self.ws = self.S[7]
-        self.params = self.S[5]
+        self.scal = self.S[R.S_SCAL]
+        self.ext = self.S[R.S_EXT]
+        self.ws = self.S[R.S_WS]
+        self.params = self.S[R.S_P]
         self.rtol = float(self.v[self.index["solver.rtol"]])
         self.atol = self.rtol * np.concatenate([[1.0, 1.0], state_scales(b)])
         self.bout = np.zeros(b.n_out)

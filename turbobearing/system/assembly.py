@@ -81,13 +81,13 @@ class AssembledSystem:
     def params_slice(self, b: int) -> np.ndarray:
         """A writable view of bearing b's packed parameters inside S (for InputForceBearing.set_coupling)."""
         poff = self.S[6]
-        return self.S[5][int(poff[b]):int(poff[b + 1])]
+        return self.S[R_.S_P][int(poff[b]):int(poff[b + 1])]
 
     def _pack(self):
         rows = [self.rotor._displacement_rows(p.node, p.offset) for p in self.model.outputs]
         self.S, self.soff, self.ooff = pack_system(self.rotor, self.bearings, rows, self.profile, self.polar_inertia,
                                                    self.model.gravity)
-        self.ext = self.S[14]
+        self.ext = self.S[R_.S_EXT]
         self.bout_size = int(self.ooff[-1])
 
     def speed_now(self, t, y) -> float:
@@ -214,13 +214,9 @@ def pack_system(rotor, bearings, output_rows, profile, polar_inertia, gravity):
     scal[R_.SC_NP] = len(output_rows)
     P_all = np.concatenate([b.params for b in bearings]) if nb else np.zeros(0)
     WS_all = np.concatenate(ws) if ws else np.zeros(0)
-    cols = {2 * n, 2 * n + 1} | set(range(int(soff[0]), int(soff[-1])))
-    for row in bdof:
-        cols |= {int(i) for i in row if i >= 0} | {n + int(i) for i in row if i >= 0}
-    jcols = np.array(sorted(cols), dtype=np.int64)
     ext = np.zeros((nb, 9))  # housings at rest unless a host moves them (FMUs, engine block)
     S = (np.ascontiguousarray(A), np.ascontiguousarray(Minv), np.ascontiguousarray(V), bdof, bkind,
-         P_all, poff, WS_all, wsoff, soff, ooff, np.ascontiguousarray(Rm), scal, jcols, ext)
+         P_all, poff, WS_all, wsoff, soff, ooff, np.ascontiguousarray(Rm), scal, ext)
     return S, soff, ooff
 
 

@@ -6,8 +6,9 @@ as the reference integrator (``simulate(..., integrator="radau")``) and the test
 
 * ``rosw`` – ROS34PW2 (Rang & Angermann 2005): a 4-stage, order-3 L-stable Rosenbrock–W method with an
   order-2 embedded solution. W-methods keep their order with an approximate Jacobian, so the Jacobian
-  (finite differences of the compiled right-hand side) is reused over many steps and refreshed after a
-  rejection or every ``JAC_AGE`` steps; the LU factors are renewed when h changes. The films' squeeze
+  (``system.jacobian``: exact rotor block, bearing kernels differenced) is reused over many steps and
+  refreshed after a rejection or every ``JAC_AGE`` steps; the LU factors (``system.linalg``, with the
+  q̇ = v rows eliminated) are renewed when h changes. The films' squeeze
   damping on the light floating rings makes the system stiff (eigenvalues −10⁶…−10⁷ 1/s against
   ~10⁴ rad/s of the motion of interest), which is why this is the default.
 * ``dopri5`` – Dormand–Prince 5(4), explicit adaptive: cheap per step, for non-stiff systems (rotors in
@@ -34,14 +35,15 @@ import math
 import numpy as np
 from numba import njit
 
-from turbobearing.system.rhs import rhs, sample
+from turbobearing.system.jacobian import jacobian
+from turbobearing.system.linalg import w_factor, w_solve
+from turbobearing.system.rhs import S_SCAL, SC_N, rhs, sample
 
 STAT_STEPS, STAT_REJECTED, STAT_NFEV, STAT_NJAC, STAT_NLU, STAT_HMIN, STAT_HMAX, STAT_HSUM = range(8)
 N_STAT = 8
 STATUS_DONE, STATUS_FULL, STATUS_UNDERFLOW, STATUS_NONFINITE = 0, 1, 2, 3
 H_MIN = 1e-14
 JAC_AGE = 25
-FULL_JAC_EVERY = 20
 
 
 def new_stats():
@@ -236,86 +238,19 @@ def _ros34pw2_tableau():
 _RG, _RA, _RC, _RM, _RE, _RALPHA = _ros34pw2_tableau()
 
 
-@njit(cache=True)
-def lu_factor(a, piv):
-    """In-place LU with partial pivoting (Doolittle); returns False if singular."""
-    n = a.shape[0]
-    for k in range(n):
-        p = k
-        big = abs(a[k, k])
-        for i in range(k + 1, n):
-            if abs(a[i, k]) > big:
-                big = abs(a[i, k])
-                p = i
-        piv[k] = p
-        if big == 0.0:
-            return False
-        if p != k:
-            for j in range(n):
-                tmp = a[k, j]
-                a[k, j] = a[p, j]
-                a[p, j] = tmp
-        inv = 1.0 / a[k, k]
-        for i in range(k + 1, n):
-            a[i, k] *= inv
-            lik = a[i, k]
-            if lik != 0.0:
-                for j in range(k + 1, n):
-                    a[i, j] -= lik * a[k, j]
-    return True
-
-
-@njit(cache=True)
-def lu_solve(lu, piv, b):
-    """Solve in place with factors from lu_factor."""
-    n = b.size
-    for k in range(n):
-        p = piv[k]
-        if p != k:
-            tmp = b[k]
-            b[k] = b[p]
-            b[p] = tmp
-    for i in range(n):
-        s = b[i]
-        for j in range(i):
-            s -= lu[i, j] * b[j]
-        b[i] = s
-    for i in range(n - 1, -1, -1):
-        s = b[i]
-        for j in range(i + 1, n):
-            s -= lu[i, j] * b[j]
-        b[i] = s / lu[i, i]
-
-
-@njit(cache=True)
-def jacobian_fd(t, y, f0, S, atol, rtol, bout, jac, cols):
-    """Forward-difference Jacobian columns ``cols`` of the right-hand side; steps scaled by the state's
-    typical size (atol / rtol)."""
-    n = y.size
-    yp = y.copy()
-    fp = np.empty(n)
-    for j in cols:
-        d = 1e-7 * max(abs(y[j]), atol[j] / rtol)
-        yp[j] = y[j] + d
-        rhs(t, yp, S, fp, bout)
-        for i in range(n):
-            jac[i, j] = (fp[i] - f0[i]) / d
-        yp[j] = y[j]
-
-
-W_AGE, W_H_LU, W_REFRESH = 0, 1, 2
+W_AGE, W_H_LU = 0, 1
 
 
 def new_rosw_work(n):
     """Jacobian, LU factors, pivots and bookkeeping that ``rosw_work`` keeps between calls."""
-    return np.zeros((n, n)), np.zeros((n, n)), np.zeros(n, dtype=np.int64), np.array([float(JAC_AGE), -1.0, 0.0])
+    return np.zeros((n, n)), np.zeros((n, n)), np.zeros(n, dtype=np.int64), np.array([float(JAC_AGE), -1.0])
 
 
 @njit(cache=True)
 def rosw(y, t, t_end, h, S, atol, rtol, hmax, rec_dt, t_rec, rec_t, rec, bout, stats):
     """ROS34PW2 from a fresh Jacobian (see ``rosw_work`` to keep it between calls)."""
     n = y.size
-    wst = np.array([float(JAC_AGE), -1.0, 0.0])
+    wst = np.array([float(JAC_AGE), -1.0])
     return rosw_work(y, t, t_end, h, S, atol, rtol, hmax, rec_dt, t_rec, rec_t, rec, bout, stats,
                      np.zeros((n, n)), np.zeros((n, n)), np.zeros(n, dtype=np.int64), wst)
 
@@ -341,13 +276,12 @@ def rosw_work(y, t, t_end, h, S, atol, rtol, hmax, rec_dt, t_rec, rec_t, rec, bo
     stats[STAT_NFEV] += 1
     jac_age = int(wst[W_AGE])  # JAC_AGE or more forces a Jacobian
     h_lu = wst[W_H_LU]
-    all_cols = np.arange(n)
-    coupled = S[13]  # columns touched by bearings, drive and unbalance: the nonlinear part
-    n_refresh = int(wst[W_REFRESH])
+    nq = int(S[S_SCAL][SC_N])  # rotor coordinates: their rows of J are [0 I 0] (see system.linalg)
+    wrk = np.empty(n - nq)
     just_rejected = False
     while t < t_end:
         if n_rec >= rec_t.size:
-            wst[W_AGE], wst[W_H_LU], wst[W_REFRESH] = jac_age, h_lu, n_refresh
+            wst[W_AGE], wst[W_H_LU] = jac_age, h_lu
             return t, h, n_rec, STATUS_FULL
         h_prop = h  # the controller's step; the last one may be cut to reach t_end
         h = min(h, hmax)
@@ -356,32 +290,25 @@ def rosw_work(y, t, t_end, h, S, atol, rtol, hmax, rec_dt, t_rec, rec_t, rec, bo
             h = t_end - t
             truncated = True
             if h <= 1e-12 * max(abs(t_end), 1e-6):
-                wst[W_AGE], wst[W_H_LU], wst[W_REFRESH] = jac_age, h_lu, n_refresh
+                wst[W_AGE], wst[W_H_LU] = jac_age, h_lu
                 return t_end, h_prop, n_rec, STATUS_DONE  # rounding left an empty interval
         if h < H_MIN:
-            wst[W_AGE], wst[W_H_LU], wst[W_REFRESH] = jac_age, h_lu, n_refresh
+            wst[W_AGE], wst[W_H_LU] = jac_age, h_lu
             return t, h, n_rec, STATUS_UNDERFLOW
         accepted = False
         if jac_age >= JAC_AGE:
-            # the other columns are the linear rotor (they change only with speed): refresh them rarely
-            cols = all_cols if n_refresh % FULL_JAC_EVERY == 0 else coupled
-            jacobian_fd(t, y, f0, S, atol, rtol, bout, jac, cols)
-            stats[STAT_NFEV] += cols.size
-            n_refresh += 1
+            jacobian(t, y, f0, S, atol, rtol, bout, jac)
+            stats[STAT_NFEV] += 2
             stats[STAT_NJAC] += 1
             jac_age = 0
             h_lu = -1.0
         if h != h_lu:
-            d = 1.0 / (h * _RG)
-            for i in range(n):
-                for j in range(n):
-                    lu[i, j] = -jac[i, j]
-                lu[i, i] += d
-            if not lu_factor(lu, piv):
-                wst[W_AGE], wst[W_H_LU], wst[W_REFRESH] = jac_age, h_lu, n_refresh
+            if not w_factor(jac, 1.0 / (h * _RG), nq, lu, piv):
+                wst[W_AGE], wst[W_H_LU] = jac_age, h_lu
                 return t, h, n_rec, STATUS_NONFINITE
             stats[STAT_NLU] += 1
             h_lu = h
+        d = 1.0 / (h * _RG)
         for s in range(4):
             if s == 0:
                 fs[:] = f0
@@ -398,7 +325,7 @@ def rosw_work(y, t, t_end, h, S, atol, rtol, hmax, rec_dt, t_rec, rec_t, rec, bo
                 for j in range(s):
                     acc += _RC[s, j] / h * u[j, i]
                 u[s, i] = acc
-            lu_solve(lu, piv, u[s])
+            w_solve(jac, d, nq, lu, piv, u[s], wrk)
         for i in range(n):
             a1 = y[i]
             e = 0.0
@@ -409,7 +336,7 @@ def rosw_work(y, t, t_end, h, S, atol, rtol, hmax, rec_dt, t_rec, rec_t, rec, bo
             err[i] = e
         # filter the estimate through (I − hγJ)⁻¹ (as Radau5 does): the stiff, slaved components (ring
         # velocities) would otherwise dominate it although their error is damped away
-        lu_solve(lu, piv, err)
+        w_solve(jac, d, nq, lu, piv, err, wrk)
         for i in range(n):
             err[i] /= h * _RG
         en = _err_norm(err, y, y1, atol, rtol) if _finite(y1) else np.inf
@@ -436,7 +363,7 @@ def rosw_work(y, t, t_end, h, S, atol, rtol, hmax, rec_dt, t_rec, rec_t, rec, bo
             if jac_age > 0:
                 jac_age = JAC_AGE  # retry with a fresh Jacobian unless it is fresh already
         h = h_prop if (accepted and truncated) else h * fac
-    wst[W_AGE], wst[W_H_LU], wst[W_REFRESH] = jac_age, h_lu, n_refresh
+    wst[W_AGE], wst[W_H_LU] = jac_age, h_lu
     return t, h, n_rec, STATUS_DONE
 
 

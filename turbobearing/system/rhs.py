@@ -5,7 +5,7 @@ rotor model: M q̈ + (C + Ω G) q̇ + (K + Ω² K_spin + Ω̇ G) q = f_unb(φ, �
 
 Everything the right-hand side needs travels in one tuple ``S`` built by ``assembly.AssembledSystem``:
 
-    S = (A, Minv, V, bdof, bkind, P, poff, WS, wsoff, soff, ooff, R, scal, jcols, ext)
+    S = (A, Minv, V, bdof, bkind, P, poff, WS, wsoff, soff, ooff, R, scal, ext)
 
 ``A``      (4, n, n)  M⁻¹K, M⁻¹C, M⁻¹G, M⁻¹K_spin
 ``Minv``   (n, n)     M⁻¹ (bearing forces enter through its columns)
@@ -18,8 +18,6 @@ Everything the right-hand side needs travels in one tuple ``S`` built by ``assem
 ``ooff``   (nb+1,)    bearing b's outputs are bout[ooff[b]:ooff[b+1]]
 ``R``      (2 np, n)  rows giving (x, y) of each output point from q
 ``scal``              scalars, indices SC_* below
-``jcols``             state indices whose Jacobian columns are nonlinear (bearing journals and states,
-                      drive): the integrators refresh only these often
 ``ext``    (nb, 9)    prescribed kinematics, linear in time from t0: journal x, y, vx, vy (used when the
                       system has no rotor, n = 0: a bearing on its own, as in a bearing FMU), housing
                       x, y, vx, vy (always; zero for a rigid housing), t0
@@ -32,6 +30,9 @@ from numba import njit
 
 from turbobearing.bearings.dispatch import bearing_kernel
 from turbobearing.bearings.interface import N_KIN, OUT_FX, OUT_FY, OUT_MX, OUT_MY, OUT_TZ
+
+# positions in S of the entries hosts write to (bearing FMUs, the rotor FMU)
+S_P, S_WS, S_SCAL, S_EXT = 5, 7, 12, 13
 
 SC_N, SC_DRIVE, SC_KR, SC_DR, SC_IP, SC_PROFILE, SC_W0, SC_W1, SC_T, SC_NB, SC_NP = range(11)
 N_SCAL = 11
@@ -53,8 +54,32 @@ def set_point(scal, t):
 
 
 @njit(cache=True)
+def bearing_kinematics(b, t, y, om, n, bdof, ext, kin):
+    """Fill bearing b's KIN vector: journal from the rotor state (or prescribed through ``ext`` when the
+    system has no rotor), shaft speed om, housing from ``ext``."""
+    dt = t - ext[b, 8]
+    if n > 0:
+        ix = bdof[b, 0]
+        iy = bdof[b, 1]
+        kin[0] = y[ix]
+        kin[1] = y[iy]
+        kin[2] = y[n + ix]
+        kin[3] = y[n + iy]
+    else:
+        kin[0] = ext[b, 0] + ext[b, 2] * dt
+        kin[1] = ext[b, 1] + ext[b, 3] * dt
+        kin[2] = ext[b, 2]
+        kin[3] = ext[b, 3]
+    kin[4] = om
+    kin[5] = ext[b, 4] + ext[b, 6] * dt
+    kin[6] = ext[b, 5] + ext[b, 7] * dt
+    kin[7] = ext[b, 6]
+    kin[8] = ext[b, 7]
+
+
+@njit(cache=True)
 def rhs(t, y, S, dy, bout):
-    A, Minv, V, bdof, bkind, P, poff, WS, wsoff, soff, ooff, R, scal, jcols, ext = S
+    A, Minv, V, bdof, bkind, P, poff, WS, wsoff, soff, ooff, R, scal, ext = S
     n = int(scal[SC_N])
     nb = int(scal[SC_NB])
     phi_set, w_set, a_set = set_point(scal, t)
@@ -73,22 +98,7 @@ def rhs(t, y, S, dy, bout):
     for b in range(nb):
         ix = bdof[b, 0]
         iy = bdof[b, 1]
-        dt = t - ext[b, 8]
-        if n > 0:
-            kin[0] = y[ix]
-            kin[1] = y[iy]
-            kin[2] = y[n + ix]
-            kin[3] = y[n + iy]
-        else:
-            kin[0] = ext[b, 0] + ext[b, 2] * dt
-            kin[1] = ext[b, 1] + ext[b, 3] * dt
-            kin[2] = ext[b, 2]
-            kin[3] = ext[b, 3]
-        kin[4] = om
-        kin[5] = ext[b, 4] + ext[b, 6] * dt
-        kin[6] = ext[b, 5] + ext[b, 7] * dt
-        kin[7] = ext[b, 6]
-        kin[8] = ext[b, 7]
+        bearing_kinematics(b, t, y, om, n, bdof, ext, kin)
         s0 = soff[b]
         s1 = soff[b + 1]
         o0 = ooff[b]
@@ -140,7 +150,7 @@ def rhs(t, y, S, dy, bout):
 def sample(t, y, S, dy, bout, row):
     """Fill one results row: set speed, speed, angle; (x, y, vx, vy) of each output point; per bearing
     the journal (x, y, vx, vy) and all kernel outputs. Evaluates the right-hand side once."""
-    A, Minv, V, bdof, bkind, P, poff, WS, wsoff, soff, ooff, R, scal, jcols, ext = S
+    A, Minv, V, bdof, bkind, P, poff, WS, wsoff, soff, ooff, R, scal, ext = S
     n = int(scal[SC_N])
     nb = int(scal[SC_NB])
     npt = int(scal[SC_NP])

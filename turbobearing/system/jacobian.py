@@ -1,0 +1,138 @@
+"""The Jacobian ∂f/∂y of the compiled right-hand side (``system.rhs``), built from its structure.
+
+Why not finite differences of the whole right-hand side: the run-up needs a fresh Jacobian every few
+steps (the film stiffness turns with the whirl), and differencing all ~30 coupled columns through the
+full right-hand side was two thirds of all right-hand-side evaluations. Here
+
+* the rotor block is exact: at a given speed Ω and acceleration Ω̇ the rotor is linear,
+  ∂q̈/∂q = −(M⁻¹K + Ω² M⁻¹K_spin + Ω̇ M⁻¹G), ∂q̈/∂q̇ = −(M⁻¹C + Ω M⁻¹G), ∂q̇/∂q̇ = I;
+* each bearing's part is forward differences of its kernel alone, perturbing its journal (x, y, vx, vy)
+  and its own states (one kernel call each instead of a whole right-hand side), with the journal force
+  entering through M⁻¹ and, for a controller drive, the friction torque through Ω̇;
+* the two drive columns (φ, Ω: unbalance, gyroscopics, film speeds) are differences of the whole
+  right-hand side.
+
+The first n rows are exactly [0 I 0] (q̇ = v), which ``system.linalg`` uses to halve the rotor's share of
+the linear systems. Perturbations are scaled by each state's typical size (atol / rtol), as before.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from turbobearing.bearings.dispatch import bearing_kernel
+from turbobearing.bearings.interface import N_KIN, OUT_FX, OUT_FY, OUT_MX, OUT_MY, OUT_TZ
+from turbobearing.system.rhs import DRIVE_CONTROLLER, SC_DRIVE, SC_IP, SC_N, SC_NB, bearing_kinematics, rhs
+
+
+@njit(cache=True)
+def _fd_step(y, j, atol, rtol):
+    return 1e-7 * max(abs(y[j]), atol[j] / rtol)
+
+
+@njit(cache=True)
+def jacobian(t, y, f0, S, atol, rtol, bout, jac):
+    """Fill jac (N×N) with ∂f/∂y at (t, y); f0 = f(t, y). Returns the number of kernel calls made."""
+    A, Minv, V, bdof, bkind, P, poff, WS, wsoff, soff, ooff, R, scal, ext = S
+    n = int(scal[SC_N])
+    nb = int(scal[SC_NB])
+    N = y.size
+    jac[:, :] = 0.0
+
+    # drive columns through the whole right-hand side
+    yp = y.copy()
+    fp = np.empty(N)
+    for j in (2 * n, 2 * n + 1):
+        d = _fd_step(y, j, atol, rtol)
+        yp[j] = y[j] + d
+        rhs(t, yp, S, fp, bout)
+        for i in range(N):
+            jac[i, j] = (fp[i] - f0[i]) / d
+        yp[j] = y[j]
+
+    # rotor block, exact; speed and acceleration as the right-hand side had them (dφ/dt, dΩ/dt)
+    om = f0[2 * n]
+    omd = f0[2 * n + 1]
+    AK = A[0]
+    AC = A[1]
+    AG = A[2]
+    AS = A[3]
+    om2 = om * om
+    for i in range(n):
+        jac[i, n + i] = 1.0
+        for j in range(n):
+            jac[n + i, j] = -(AK[i, j] + om2 * AS[i, j] + omd * AG[i, j])
+            jac[n + i, n + j] = -(AC[i, j] + om * AG[i, j])
+
+    # how q̈ changes with Ω̇ (unbalance and the Ω̇ G q term), for the friction torque of a controller drive
+    controller = scal[SC_DRIVE] == DRIVE_CONTROLLER
+    ip = scal[SC_IP]
+    g_omd = np.zeros(n)
+    if controller and n > 0:
+        phi = y[2 * n]
+        sp = math.sin(phi)
+        cp = math.cos(phi)
+        for i in range(n):
+            s = sp * V[1, i] - cp * V[2, i]
+            for j in range(n):
+                s -= AG[i, j] * y[j]
+            g_omd[i] = s
+
+    kin = np.zeros(N_KIN)
+    kp = np.zeros(N_KIN)
+    calls = 0
+    for b in range(nb):
+        s0 = soff[b]
+        s1 = soff[b + 1]
+        ns = s1 - s0
+        no = ooff[b + 1] - ooff[b]
+        p = P[poff[b]:poff[b + 1]]
+        ws = WS[wsoff[b]:wsoff[b + 1]]
+        st = y[s0:s1].copy()
+        ds0 = np.empty(ns)
+        out0 = np.empty(no)
+        ds = np.empty(ns)
+        out = np.empty(no)
+        bearing_kinematics(b, t, y, om, n, bdof, ext, kin)
+        bearing_kernel(bkind[b], p, ws, st, kin, ds0, out0)
+        calls += 1
+        ix = bdof[b, 0]
+        iy = bdof[b, 1]
+        irx = bdof[b, 2]
+        iry = bdof[b, 3]
+        # perturbed variables: journal x, y, vx, vy (when the rotor carries it), then the bearing's states
+        nk = 4 if n > 0 else 0
+        for v in range(nk + ns):
+            kp[:] = kin
+            if v < nk:
+                col = (ix, iy, n + ix, n + iy)[v]
+                d = _fd_step(y, col, atol, rtol)
+                kp[v] = kin[v] + d
+                bearing_kernel(bkind[b], p, ws, st, kp, ds, out)
+            else:
+                k = v - nk
+                col = s0 + k
+                d = _fd_step(y, col, atol, rtol)
+                st[k] = y[col] + d
+                bearing_kernel(bkind[b], p, ws, st, kin, ds, out)
+                st[k] = y[col]
+            calls += 1
+            for r in range(ns):
+                jac[s0 + r, col] += (ds[r] - ds0[r]) / d
+            if n > 0:
+                dfx = (out[OUT_FX] - out0[OUT_FX]) / d
+                dfy = (out[OUT_FY] - out0[OUT_FY]) / d
+                dmx = (out[OUT_MX] - out0[OUT_MX]) / d if irx >= 0 else 0.0
+                dmy = (out[OUT_MY] - out0[OUT_MY]) / d if irx >= 0 else 0.0
+                dw = (out[OUT_TZ] - out0[OUT_TZ]) / (d * ip) if controller else 0.0
+                for i in range(n):
+                    a = Minv[i, ix] * dfx + Minv[i, iy] * dfy + g_omd[i] * dw
+                    if irx >= 0:
+                        a += Minv[i, irx] * dmx + Minv[i, iry] * dmy
+                    jac[n + i, col] += a
+            if controller:
+                jac[2 * n + 1, col] += (out[OUT_TZ] - out0[OUT_TZ]) / (d * ip)
+    return calls
