@@ -87,9 +87,14 @@ class Component:
         self.was_set = np.zeros(len(self.vars), dtype=bool)
         self.group_of = np.array([x.group for x in self.vars], dtype=np.int64)
         self.is_input = np.array([x.causality == "input" for x in self.vars])
-        self.required_inputs = [i for i, x in enumerate(self.vars) if x.causality == "input" and x.required]
+        self.required_inputs = np.array([i for i, x in enumerate(self.vars) if x.causality == "input" and x.required],
+                                        dtype=np.int64)
         self.input_vrs = np.array([i for i, x in enumerate(self.vars) if x.causality == "input"], dtype=np.int64)
         self.output_vrs = np.array([i for i, x in enumerate(self.vars) if x.causality == "output"], dtype=np.int64)
+        # outputs checked finite after a step: those outside groups and those of the checked groups
+        self._checked_outputs = np.array([i for i in self.output_vrs
+                                          if self.group_of[i] < 0 or self.group_of[i] in self.checked_groups],
+                                         dtype=np.int64)
 
     def vr(self, name: str) -> int:
         try:
@@ -149,13 +154,15 @@ class Component:
         self._inputs_changed()
 
     def check_inputs(self) -> None:
-        v = self.v
-        for i in self.required_inputs:
-            if not self.was_set[i]:
-                raise CosimInputError(f"required input {self.vars[i].name} was never set by the host (is it connected?)")
-        for i in self.input_vrs:
-            if not math.isfinite(v[i]):
-                raise CosimInputError(f"input {self.vars[i].name} = {v[i]} is not finite")
+        # vectorised: this runs every communication step
+        unset = ~self.was_set[self.required_inputs]
+        if unset.any():
+            i = self.required_inputs[np.argmax(unset)]
+            raise CosimInputError(f"required input {self.vars[i].name} was never set by the host (is it connected?)")
+        vals = self.v[self.input_vrs]
+        if not np.isfinite(vals).all():
+            i = self.input_vrs[np.argmax(~np.isfinite(vals))]
+            raise CosimInputError(f"input {self.vars[i].name} = {self.v[i]} is not finite")
 
     def step(self, t: float, h: float) -> None:
         if not self.initialized:
@@ -172,11 +179,10 @@ class Component:
         for g in self.checked_groups:
             self._refresh(g)
             self.stale[g] = False
-        v = self.v
-        for i in self.output_vrs:
-            g = self.group_of[i]
-            if (g < 0 or not self.stale[g]) and not math.isfinite(v[i]):
-                raise TurbobearingError(f"output {self.vars[i].name} became {v[i]} at t = {t + h:.9g} s")
+        vals = self.v[self._checked_outputs]
+        if not np.isfinite(vals).all():
+            i = self._checked_outputs[np.argmax(~np.isfinite(vals))]
+            raise TurbobearingError(f"output {self.vars[i].name} became {self.v[i]} at t = {t + h:.9g} s")
 
     # ------------------------------------------------------------------ state
     def get_state(self) -> dict:

@@ -242,7 +242,56 @@ def _ros34pw2_tableau():
 _RG, _RA, _RC, _RM, _RE, _RALPHA = _ros34pw2_tableau()
 
 
+@njit(cache=True)
+def _rosw_stages(t, y, h, S, f0, jac, lu, piv, nq, u, ys, fs, y1, err, wrk, bout, stats, want_err=True):
+    """One ROS34PW2 step from (t, y) with f0 = f(t, y) and W factored for this h: y1 and the error
+    estimate err, filtered through (I − hγJ)⁻¹ (as Radau5 does: the stiff, slaved components – ring
+    velocities – would otherwise dominate it although their error is damped away)."""
+    n = y.size
+    d = 1.0 / (h * _RG)
+    for s in range(4):
+        if s == 0:
+            fs[:] = f0
+        else:
+            for i in range(n):
+                acc = y[i]
+                for j in range(s):
+                    acc += _RA[s, j] * u[j, i]
+                ys[i] = acc
+            rhs(t + _RALPHA[s] * h, ys, S, fs, bout)
+            stats[STAT_NFEV] += 1
+        for i in range(n):
+            acc = fs[i]
+            for j in range(s):
+                acc += _RC[s, j] / h * u[j, i]
+            u[s, i] = acc
+        w_solve(jac, d, nq, lu, piv, u[s], wrk)
+    for i in range(n):
+        a1 = y[i]
+        e = 0.0
+        for s in range(4):
+            a1 += _RM[s] * u[s, i]
+            e += _RE[s] * u[s, i]
+        y1[i] = a1
+        err[i] = e
+    if not want_err:
+        return
+    w_solve(jac, d, nq, lu, piv, err, wrk)
+    for i in range(n):
+        err[i] /= h * _RG
+
+
 W_AGE, W_H_LU = 0, 1
+
+# co-simulation components: the longest fixed internal step (see rosw_fixed); 0 selects error control
+SUBSTEP_DEFAULT = 1e-5
+SUBSTEP_DESCRIPTION = ("internal step: > 0 fixed Rosenbrock steps of at most this size without error control "
+                       "(ceil(communication step / solver.substep) per step); 0 error-controlled (solver.rtol)")
+
+
+def substeps(h, substep):
+    """Fixed internal steps for a communication step h (0: error-controlled)."""
+    return 0 if substep <= 0.0 else max(1, math.ceil(h / substep * (1.0 - 1e-12)))
 
 
 def new_rosw_work(n):
@@ -312,37 +361,7 @@ def rosw_work(y, t, t_end, h, S, atol, rtol, hmax, rec_dt, t_rec, rec_t, rec, bo
                 return t, h, n_rec, STATUS_NONFINITE
             stats[STAT_NLU] += 1
             h_lu = h
-        d = 1.0 / (h * _RG)
-        for s in range(4):
-            if s == 0:
-                fs[:] = f0
-            else:
-                for i in range(n):
-                    acc = y[i]
-                    for j in range(s):
-                        acc += _RA[s, j] * u[j, i]
-                    ys[i] = acc
-                rhs(t + _RALPHA[s] * h, ys, S, fs, bout)
-                stats[STAT_NFEV] += 1
-            for i in range(n):
-                acc = fs[i]
-                for j in range(s):
-                    acc += _RC[s, j] / h * u[j, i]
-                u[s, i] = acc
-            w_solve(jac, d, nq, lu, piv, u[s], wrk)
-        for i in range(n):
-            a1 = y[i]
-            e = 0.0
-            for s in range(4):
-                a1 += _RM[s] * u[s, i]
-                e += _RE[s] * u[s, i]
-            y1[i] = a1
-            err[i] = e
-        # filter the estimate through (I − hγJ)⁻¹ (as Radau5 does): the stiff, slaved components (ring
-        # velocities) would otherwise dominate it although their error is damped away
-        w_solve(jac, d, nq, lu, piv, err, wrk)
-        for i in range(n):
-            err[i] /= h * _RG
+        _rosw_stages(t, y, h, S, f0, jac, lu, piv, nq, u, ys, fs, y1, err, wrk, bout, stats)
         en = _err_norm(err, y, y1, atol, rtol) if _finite(y1) else np.inf
         if en <= 1.0:
             rhs(t + h, y1, S, f1, bout)
@@ -369,6 +388,42 @@ def rosw_work(y, t, t_end, h, S, atol, rtol, hmax, rec_dt, t_rec, rec_t, rec, bo
         h = h_prop if (accepted and truncated) else h * fac
     wst[W_AGE], wst[W_H_LU] = jac_age, h_lu
     return t, h, n_rec, STATUS_DONE
+
+
+@njit(cache=True)
+def rosw_fixed(y, t, t_end, n_sub, S, atol, rtol, bout, stats, jac, lu, piv, wst):
+    """ROS34PW2 in n_sub equal steps from t to t_end without error control, a fresh Jacobian every step:
+    a co-simulation component's fixed sub-steps. Why: the journal kinematics a bearing component follows
+    are linear within a communication step, so their velocity jumps at every communication point; the
+    light ring answers within ~1 µs, and an error-controlled integrator spends several rejected steps per
+    communication step resolving a transient the coupling itself made. The L-stable method damps it in
+    one step, and the accuracy is set by the communication step anyway. Returns a status (0 or 3)."""
+    n = y.size
+    u = np.zeros((4, n))
+    ys = np.empty(n)
+    fs = np.empty(n)
+    f0 = np.empty(n)
+    y1 = np.empty(n)
+    err = np.empty(n)
+    nq = int(S[S_SCAL][SC_N])
+    wrk = np.empty(n - nq)
+    h = (t_end - t) / n_sub
+    for k in range(n_sub):
+        tk = t + k * h
+        rhs(tk, y, S, f0, bout)
+        jacobian(tk, y, f0, S, atol, rtol, bout, jac)
+        stats[STAT_NFEV] += 3
+        stats[STAT_NJAC] += 1
+        if not w_factor(jac, 1.0 / (h * _RG), nq, lu, piv):
+            return STATUS_NONFINITE
+        stats[STAT_NLU] += 1
+        _rosw_stages(tk, y, h, S, f0, jac, lu, piv, nq, u, ys, fs, y1, err, wrk, bout, stats, False)
+        if not _finite(y1):
+            return STATUS_NONFINITE
+        y[:] = y1
+        _step_stats(stats, h)
+    wst[W_AGE], wst[W_H_LU] = JAC_AGE, -1.0  # an adaptive call after this one starts afresh
+    return STATUS_DONE
 
 
 INTEGRATORS = {"rosw": rosw, "dopri5": dopri5, "rk4": rk4}
