@@ -67,9 +67,7 @@ def test_fmi_and_in_process_give_the_same_run(setup):
 def test_explicit_coupling_fails_at_a_step_the_implicit_one_survives(setup):
     model, fmus, ref = setup
     op = operation_values(RPM, RPM, 1.0)
-    # the explicit coupling's growing oscillation ends with the journal outside its clearance or the ring's
-    # integration blowing up, whichever the inputs reach first
-    with pytest.raises(CosimError, match="outside the inner clearance|internal integration failed"):
+    with pytest.raises(CosimError, match="outside the inner clearance"):
         cosimulate(model, fmus, T, 2e-5, "jacobi", op, inprocess=True)
     rec = cosimulate(model, fmus, T, 2e-5, "implicit", op, inprocess=True)
     c = _compare(rec, ref)

@@ -77,8 +77,6 @@ class BearingComponent(Component):
         self._declare_extra_parameters(model)
         self.add(Var("solver.rtol", "parameter", "1", "relative tolerance of the bearing's internal integration",
                      1e-4, lo=1e-10, hi=1e-1))
-        self.add(Var("solver.substep", "parameter", "s", I.SUBSTEP_DESCRIPTION, I.SUBSTEP_DEFAULT,
-                     lo=0.0, hi=1.0))
         self.kin_vrs = np.array([self.add(Var(n, "input", u, d, 0.0, required=r))
                                  for n, u, d, r in zip(KIN_NAMES, _KIN_UNITS, _KIN_DESC, _KIN_REQUIRED)])
         self.g_out = self.new_group()
@@ -115,7 +113,6 @@ class BearingComponent(Component):
         self.ws = self.S[R.S_WS]
         self.params = self.S[R.S_P]
         self.rtol = float(self.v[self.index["solver.rtol"]])
-        self.substep = float(self.v[self.index["solver.substep"]])
         self.atol = self.rtol * np.concatenate([[1.0, 1.0], state_scales(b)])
         self.bout = np.zeros(b.n_out)
         self.dstate = np.zeros(b.n_states)
@@ -180,14 +177,8 @@ class BearingComponent(Component):
         y[1] = kin[4]
         t_end = t + h
         steps0 = self.stats[I.STAT_STEPS]
-        n_sub = I.substeps(h, self.substep)
-        if n_sub > 0:
-            tt = t_end
-            status = I.rosw_fixed(y, t, t_end, n_sub, self.S, self.atol, self.rtol, self.bout, self.stats,
-                                  *self.work)
-        else:
-            tt, hh, _, status = I.rosw_work(y, t, t_end, min(self.h_int, h), self.S, self.atol, self.rtol, h,
-                                            np.inf, self.t_rec, self.rec_t, self.rec, self.bout, self.stats, *self.work)
+        tt, hh, _, status = I.rosw_work(y, t, t_end, min(self.h_int, h), self.S, self.atol, self.rtol, h,
+                                        np.inf, self.t_rec, self.rec_t, self.rec, self.bout, self.stats, *self.work)
         if status == I.STATUS_NONFINITE or (status == I.STATUS_UNDERFLOW and t_end - tt > 1e-12 * max(1.0, abs(t_end))):
             raise TurbobearingError(
                 f"bearing {self.bearing_name!r}: internal integration failed at t = {tt:.9g} s "

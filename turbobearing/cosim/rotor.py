@@ -55,8 +55,6 @@ class RotorComponent(Component):
         self.add(Var("solver.integrator", "parameter", "1",
                      "internal integrator: 0 Rosenbrock-W (rosw, stiff), 1 Dormand-Prince (dopri5, explicit)",
                      0, type="Integer", lo=0, hi=1))
-        self.add(Var("solver.substep", "parameter", "s", I.SUBSTEP_DESCRIPTION + " (Rosenbrock-W only)", I.SUBSTEP_DEFAULT,
-                     lo=0.0, hi=1.0))
         self.in_vrs = {}
         for s in self.stations:
             vrs = [self.add(Var(f"{s}.force.x", "input", "N", f"bearing force on the {s} journal, x", 0.0, required=True)),
@@ -132,7 +130,6 @@ class RotorComponent(Component):
         # so they belong to the FMU state (exact rollback)
         self.work = I.new_rosw_work(self.y.size)
         self.use_rosw = int(self.v[self.index["solver.integrator"]]) == 0
-        self.substep = float(self.v[self.index["solver.substep"]]) if self.use_rosw else 0.0
         self._outputs(self.time)
 
     def _outputs(self, t: float) -> None:
@@ -166,12 +163,7 @@ class RotorComponent(Component):
         steps0 = self.stats[I.STAT_STEPS]
         args = (y, t, t_end, min(self.h_int, h), self.system.S, self.atol, self.rtol, h,
                 np.inf, self.t_rec, self.rec_t, self.rec, self.bout, self.stats)
-        n_sub = I.substeps(h, self.substep)
-        if n_sub > 0:
-            tt = t_end
-            status = I.rosw_fixed(y, t, t_end, n_sub, self.system.S, self.atol, self.rtol, self.bout,
-                                  self.stats, *self.work)
-        elif self.use_rosw:
+        if self.use_rosw:
             tt, hh, _, status = I.rosw_work(*args, *self.work)
         else:
             tt, hh, _, status = I.dopri5(*args)

@@ -35,7 +35,7 @@ import math
 import numpy as np
 from numba import njit
 
-from turbobearing.system.jacobian import jacobian
+from turbobearing.system.jacobian import jacobian, time_derivative
 from turbobearing.system.linalg import w_factor, w_solve
 from turbobearing.system.rhs import S_SCAL, SC_N, rhs, sample
 
@@ -236,15 +236,15 @@ def _ros34pw2_tableau():
     b = np.array([2.4212380706095346e-01, -1.2232505839045147e00, 1.5452602553351020e00, 4.3586652150845900e-01])
     bh = np.array([3.7810903145819369e-01, -9.6042292212423178e-02, 0.5, 2.1793326075422950e-01])
     Gi = np.linalg.inv(G)
-    return g, A @ Gi, np.diag(np.diag(Gi)) - Gi, b @ Gi, (b - bh) @ Gi, A.sum(axis=1)
+    return g, A @ Gi, np.diag(np.diag(Gi)) - Gi, b @ Gi, (b - bh) @ Gi, A.sum(axis=1), G.sum(axis=1)
 
 
-_RG, _RA, _RC, _RM, _RE, _RALPHA = _ros34pw2_tableau()
+_RG, _RA, _RC, _RM, _RE, _RALPHA, _RGAMMA = _ros34pw2_tableau()
 
 
 @njit(cache=True)
-def _rosw_stages(t, y, h, S, f0, jac, lu, piv, nq, u, ys, fs, y1, err, wrk, bout, stats, want_err=True):
-    """One ROS34PW2 step from (t, y) with f0 = f(t, y) and W factored for this h: y1 and the error
+def _rosw_stages(t, y, h, S, f0, ft, jac, lu, piv, nq, u, ys, fs, y1, err, wrk, bout, stats):
+    """One ROS34PW2 step from (t, y) with f0 = f(t, y), ft ≈ ∂f/∂t and W factored for this h: y1 and the error
     estimate err, filtered through (I − hγJ)⁻¹ (as Radau5 does: the stiff, slaved components – ring
     velocities – would otherwise dominate it although their error is damped away)."""
     n = y.size
@@ -260,8 +260,9 @@ def _rosw_stages(t, y, h, S, f0, jac, lu, piv, nq, u, ys, fs, y1, err, wrk, bout
                 ys[i] = acc
             rhs(t + _RALPHA[s] * h, ys, S, fs, bout)
             stats[STAT_NFEV] += 1
+        gh = _RGAMMA[s] * h
         for i in range(n):
-            acc = fs[i]
+            acc = fs[i] + gh * ft[i]
             for j in range(s):
                 acc += _RC[s, j] / h * u[j, i]
             u[s, i] = acc
@@ -274,8 +275,6 @@ def _rosw_stages(t, y, h, S, f0, jac, lu, piv, nq, u, ys, fs, y1, err, wrk, bout
             e += _RE[s] * u[s, i]
         y1[i] = a1
         err[i] = e
-    if not want_err:
-        return
     w_solve(jac, d, nq, lu, piv, err, wrk)
     for i in range(n):
         err[i] /= h * _RG
@@ -283,20 +282,9 @@ def _rosw_stages(t, y, h, S, f0, jac, lu, piv, nq, u, ys, fs, y1, err, wrk, bout
 
 W_AGE, W_H_LU = 0, 1
 
-# co-simulation components: the longest fixed internal step (see rosw_fixed); 0 selects error control
-SUBSTEP_DEFAULT = 1e-5
-SUBSTEP_DESCRIPTION = ("internal step: > 0 fixed Rosenbrock steps of at most this size without error control "
-                       "(ceil(communication step / solver.substep) per step); 0 error-controlled (solver.rtol)")
-
-
-def substeps(h, substep):
-    """Fixed internal steps for a communication step h (0: error-controlled)."""
-    return 0 if substep <= 0.0 else max(1, math.ceil(h / substep * (1.0 - 1e-12)))
-
-
 def new_rosw_work(n):
-    """Jacobian, LU factors, pivots and bookkeeping that ``rosw_work`` keeps between calls."""
-    return np.zeros((n, n)), np.zeros((n, n)), np.zeros(n, dtype=np.int64), np.array([float(JAC_AGE), -1.0])
+    """Jacobian, LU factors, pivots, bookkeeping and ∂f/∂t that ``rosw_work`` keeps between calls."""
+    return np.zeros((n, n)), np.zeros((n, n)), np.zeros(n, dtype=np.int64), np.array([float(JAC_AGE), -1.0]), np.zeros(n)
 
 
 @njit(cache=True)
@@ -305,12 +293,12 @@ def rosw(y, t, t_end, h, S, atol, rtol, hmax, rec_dt, t_rec, rec_t, rec, bout, s
     n = y.size
     wst = np.array([float(JAC_AGE), -1.0])
     return rosw_work(y, t, t_end, h, S, atol, rtol, hmax, rec_dt, t_rec, rec_t, rec, bout, stats,
-                     np.zeros((n, n)), np.zeros((n, n)), np.zeros(n, dtype=np.int64), wst)
+                     np.zeros((n, n)), np.zeros((n, n)), np.zeros(n, dtype=np.int64), wst, np.zeros(n))
 
 
 @njit(cache=True)
-def rosw_work(y, t, t_end, h, S, atol, rtol, hmax, rec_dt, t_rec, rec_t, rec, bout, stats, jac, lu, piv, wst):
-    """ROS34PW2 keeping its Jacobian and LU factors in (jac, lu, piv, wst) across calls: a co-simulation
+def rosw_work(y, t, t_end, h, S, atol, rtol, hmax, rec_dt, t_rec, rec_t, rec, bout, stats, jac, lu, piv, wst, ft):
+    """ROS34PW2 keeping its Jacobian, LU factors and ∂f/∂t in (jac, lu, piv, wst, ft) across calls: a co-simulation
     component advancing one communication step per call then costs a step, not a Jacobian. (A W-method
     keeps its order with any Jacobian approximation, so one from an earlier call is as good as a
     reused one within a call.)"""
@@ -326,7 +314,9 @@ def rosw_work(y, t, t_end, h, S, atol, rtol, hmax, rec_dt, t_rec, rec_t, rec, bo
     tmp_f = np.empty(n)
     n_rec = 0
     rhs(t, y, S, f0, bout)
-    stats[STAT_NFEV] += 1
+    # ∂f/∂t afresh at every call: a component's prescribed inputs change between calls
+    time_derivative(t, y, f0, S, bout, ft)
+    stats[STAT_NFEV] += 2
     jac_age = int(wst[W_AGE])  # JAC_AGE or more forces a Jacobian
     h_lu = wst[W_H_LU]
     nq = int(S[S_SCAL][SC_N])  # rotor coordinates: their rows of J are [0 I 0] (see system.linalg)
@@ -351,7 +341,8 @@ def rosw_work(y, t, t_end, h, S, atol, rtol, hmax, rec_dt, t_rec, rec_t, rec, bo
         accepted = False
         if jac_age >= JAC_AGE:
             jacobian(t, y, f0, S, atol, rtol, bout, jac)
-            stats[STAT_NFEV] += 2
+            time_derivative(t, y, f0, S, bout, ft)
+            stats[STAT_NFEV] += 3
             stats[STAT_NJAC] += 1
             jac_age = 0
             h_lu = -1.0
@@ -361,7 +352,7 @@ def rosw_work(y, t, t_end, h, S, atol, rtol, hmax, rec_dt, t_rec, rec_t, rec, bo
                 return t, h, n_rec, STATUS_NONFINITE
             stats[STAT_NLU] += 1
             h_lu = h
-        _rosw_stages(t, y, h, S, f0, jac, lu, piv, nq, u, ys, fs, y1, err, wrk, bout, stats)
+        _rosw_stages(t, y, h, S, f0, ft, jac, lu, piv, nq, u, ys, fs, y1, err, wrk, bout, stats)
         en = _err_norm(err, y, y1, atol, rtol) if _finite(y1) else np.inf
         if en <= 1.0:
             rhs(t + h, y1, S, f1, bout)
@@ -388,42 +379,6 @@ def rosw_work(y, t, t_end, h, S, atol, rtol, hmax, rec_dt, t_rec, rec_t, rec, bo
         h = h_prop if (accepted and truncated) else h * fac
     wst[W_AGE], wst[W_H_LU] = jac_age, h_lu
     return t, h, n_rec, STATUS_DONE
-
-
-@njit(cache=True)
-def rosw_fixed(y, t, t_end, n_sub, S, atol, rtol, bout, stats, jac, lu, piv, wst):
-    """ROS34PW2 in n_sub equal steps from t to t_end without error control, a fresh Jacobian every step:
-    a co-simulation component's fixed sub-steps. Why: the journal kinematics a bearing component follows
-    are linear within a communication step, so their velocity jumps at every communication point; the
-    light ring answers within ~1 µs, and an error-controlled integrator spends several rejected steps per
-    communication step resolving a transient the coupling itself made. The L-stable method damps it in
-    one step, and the accuracy is set by the communication step anyway. Returns a status (0 or 3)."""
-    n = y.size
-    u = np.zeros((4, n))
-    ys = np.empty(n)
-    fs = np.empty(n)
-    f0 = np.empty(n)
-    y1 = np.empty(n)
-    err = np.empty(n)
-    nq = int(S[S_SCAL][SC_N])
-    wrk = np.empty(n - nq)
-    h = (t_end - t) / n_sub
-    for k in range(n_sub):
-        tk = t + k * h
-        rhs(tk, y, S, f0, bout)
-        jacobian(tk, y, f0, S, atol, rtol, bout, jac)
-        stats[STAT_NFEV] += 3
-        stats[STAT_NJAC] += 1
-        if not w_factor(jac, 1.0 / (h * _RG), nq, lu, piv):
-            return STATUS_NONFINITE
-        stats[STAT_NLU] += 1
-        _rosw_stages(tk, y, h, S, f0, jac, lu, piv, nq, u, ys, fs, y1, err, wrk, bout, stats, False)
-        if not _finite(y1):
-            return STATUS_NONFINITE
-        y[:] = y1
-        _step_stats(stats, h)
-    wst[W_AGE], wst[W_H_LU] = JAC_AGE, -1.0  # an adaptive call after this one starts afresh
-    return STATUS_DONE
 
 
 INTEGRATORS = {"rosw": rosw, "dopri5": dopri5, "rk4": rk4}

@@ -136,3 +136,17 @@ def jacobian(t, y, f0, S, atol, rtol, bout, jac):
             if controller:
                 jac[2 * n + 1, col] += (out[OUT_TZ] - out0[OUT_TZ]) / (d * ip)
     return calls
+
+
+FT_STEP = 1e-9  # s: the prescribed motions are linear in t; unbalance turns by Ω·1e-9 rad
+
+
+@njit(cache=True)
+def time_derivative(t, y, f0, S, bout, ft):
+    """ft = ∂f/∂t at (t, y) by a forward difference: the non-autonomous term of the Rosenbrock stages.
+    It matters where prescribed motion drives stiff states (a bearing FMU's journal moves the light ring
+    through its squeeze films): without it the method loses its order there."""
+    rhs(t + FT_STEP, y, S, ft, bout)
+    inv = 1.0 / ((t + FT_STEP) - t)
+    for i in range(y.size):
+        ft[i] = (ft[i] - f0[i]) * inv
