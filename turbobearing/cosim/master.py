@@ -21,6 +21,11 @@ host running our .ssd, e.g. libcosim, a Jacobi master, uses every connection).
 ``rollback=True``: the state of every component is saved before each step; if a component refuses the
 step (discard/error, e.g. a journal pushed outside its clearance), all are set back and the interval is
 retried as two half steps, up to ``max_halvings`` times.
+
+Communication points are t0 + k·h, not a running sum of h: the sum drifts by rounding, and FMPy and the
+FMU container (``turbobearing.cosim.container``) count steps as t0 + k·h, so with the same points this
+master's Jacobi run equals the container's bit for bit (with the running sum they parted at the 7th step
+and reached 5e-10 of the nose amplitude in 200 steps).
 """
 
 from __future__ import annotations
@@ -36,7 +41,8 @@ from turbobearing.errors import ParameterError, check_range
 COEFFICIENT_INPUTS = (".stiffness.", ".damping.")
 
 
-def _is_coefficient(var: str) -> bool:
+def is_coefficient_input(var: str) -> bool:
+    """A linearised stiffness/damping input (used by the implicit coupling only, unless asked for)."""
     return any(k in f".{var}" for k in COEFFICIENT_INPUTS)
 
 
@@ -75,7 +81,7 @@ class Master:
         for c in system.connections:
             for comp, var in ((c.src, c.src_var), (c.dst, c.dst_var)):
                 self.slaves[comp].vr(var)  # unknown names fail here, naming them
-            if _is_coefficient(c.dst_var) and not use_coef:
+            if is_coefficient_input(c.dst_var) and not use_coef:
                 continue
             pairs.setdefault((c.src, c.dst), []).append((c.src_var, c.dst_var))
         self.links = [_Link(self.slaves[a], self.slaves[b], p) for (a, b), p in pairs.items()]
@@ -85,6 +91,7 @@ class Master:
         self.order = list(order or system.order or (no_ft + [n for n in names if n not in no_ft]))
         self._resolve_links = self._feedthrough_order()
         self.time = system.start_time
+        self._anchor, self._k = self.time, 0  # communication point = _anchor + _k * step_size
         self.profile = {"exchange": 0.0, "do_step": {n: 0.0 for n in names}, "steps": 0} if profile else None
         self._initialized = False
         self.rejected = 0
@@ -121,6 +128,7 @@ class Master:
             s.exit_init()
         self.resolve()  # the outputs after initialisation, in feedthrough order
         self.time = t0
+        self._anchor, self._k = t0, 0
         self._initialized = True
 
     def resolve(self):
@@ -169,7 +177,12 @@ class Master:
             self._step_all(t, h)
         else:
             self._step_with_rollback(t, h, 0)
-        self.time = t + h
+        if h == self.step_size:
+            self._k += 1
+            self.time = self._anchor + self._k * h
+        else:  # a step of another size: the regular points count from its end
+            self.time = self._anchor = t + h
+            self._k = 0
         if self.profile:
             self.profile["steps"] += 1
 
@@ -234,15 +247,15 @@ class Master:
 
     # ---------------------------------------------------------------- states
     def get_state(self):
-        return self.time, {n: s.get_state() for n, s in self.slaves.items()}
+        return self.time, (self._anchor, self._k), {n: s.get_state() for n, s in self.slaves.items()}
 
     def set_state(self, state):
-        self.time, states = state
+        self.time, (self._anchor, self._k), states = state
         for n, st in states.items():
             self.slaves[n].set_state(st)
 
     def free_state(self, state):
-        for n, st in state[1].items():
+        for n, st in state[-1].items():
             self.slaves[n].free_state(st)
 
     def close(self):

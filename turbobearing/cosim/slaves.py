@@ -53,7 +53,8 @@ def extract_once(fmu) -> Path:
     return target
 
 
-def _feedthrough(md) -> set[str]:
+def feedthrough_outputs(md) -> set[str]:
+    """Names of the outputs of FMPy model description ``md`` that depend directly on inputs."""
     out = set()
     for u in md.outputs:
         if u.dependencies is None or len(u.dependencies) > 0:  # None: depends on everything
@@ -76,7 +77,7 @@ class FmuSlave:
             raise CosimError(f"{name}: {fmu} has no co-simulation interface")
         self.unzipdir = extract_once(self.fmu)
         self.vars = {v.name: v for v in self.md.modelVariables}
-        self.feedthrough = _feedthrough(self.md)
+        self.feedthrough = feedthrough_outputs(self.md)
         self.messages: list[tuple[str, str]] = []
         self._cb = fmi2CallbackFunctions()
         self._cb.logger = fmi2CallbackLoggerTYPE(self._log)

@@ -1,0 +1,48 @@
+"""The master's own bookkeeping: communication points t0 + k·h, and a state that includes them."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+pytest.importorskip("fmpy")
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from test_fmu_build import built_fmus  # noqa: E402
+
+from turbobearing.cosim.master import Master  # noqa: E402
+from turbobearing.cosim.model_system import system_for_model  # noqa: E402
+from turbobearing.cosim.run import operation_values  # noqa: E402
+from turbobearing.model.loader import load_model  # noqa: E402
+
+H = 1e-5
+RECORD = ["rotor.compressor_nose.x", "turbine.ring.speed"]
+
+
+@pytest.fixture(scope="module")
+def system():
+    return system_for_model(load_model("tc-ffrb"), built_fmus(), H, "jacobi", operation_values(30000, 30000, 1.0))
+
+
+def test_communication_points_are_counted_not_summed(system):
+    with Master(system, inprocess=True) as m:
+        t, _ = m.run(100 * H, RECORD)
+    # a running sum of 1e-5 is off by rounding after a few steps (np.cumsum shows it); t0 + k*h is not
+    assert np.array_equal(t, np.arange(101) * H)
+    assert not np.array_equal(np.concatenate([[0.0], np.cumsum(np.full(100, H))]), t)
+
+
+def test_state_rollback_restores_time_and_run(system):
+    with Master(system, inprocess=True) as m:
+        m.run(20 * H)
+        saved = m.get_state()
+        a = m.run(40 * H, RECORD)
+        m.set_state(saved)
+        assert m.time == 20 * H
+        b = m.run(40 * H, RECORD)
+        m.free_state(saved)
+    assert np.array_equal(a[0], b[0]) and np.array_equal(a[1], b[1])
+    assert not np.allclose(a[1][0], a[1][-1])  # the steps did something
