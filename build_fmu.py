@@ -1,8 +1,11 @@
 """Build the turbobearing FMUs (FMI 2.0 co-simulation, pythonfmu 0.7) in one go.
 
     python build_fmu.py [--out dist] [--model tc-ffrb] [--only BeamRotor] [--no-validate]
+                        [--container 2|3 [--coupling jacobi|gauss-seidel] [--step S]]
 
-Writes ``<out>/FloatingRingBearing.fmu`` and ``<out>/BeamRotor.fmu``. Each FMU embeds the model file as
+Writes ``<out>/FloatingRingBearing.fmu`` and ``<out>/BeamRotor.fmu``; ``--container N`` (repeatable) also
+``<out>/<model>_container_fmi<N>.fmu``, one FMU of the whole system made with fmu-manipulation-toolbox
+(``turbobearing.cosim.container``). Each FMU embeds the model file as
 ``resources/model.toml`` (parameter start values are the values of the model built from it) and bundles
 the part of turbobearing it runs on, so it runs wherever Python (the version that built it) with numpy,
 scipy and numba is installed – no turbobearing, no pythonfmu needed (see fmu_src/README.md).
@@ -237,6 +240,24 @@ def build_all(out, model="tc-ffrb", only=None, check=True, keep_stage=False) -> 
     return paths
 
 
+def build_container(out, model="tc-ffrb", fmi=2, step=1e-5, coupling="jacobi", check=True) -> Path:
+    """The FMU container of MODEL's co-simulation system (the FMUs in ``out`` must exist)."""
+    sys.path.insert(0, str(HERE))
+    from turbobearing.cosim.container import make_container
+    from turbobearing.cosim.model_system import system_for_model
+    from turbobearing.model.loader import parse_model, read_model_text
+
+    text, origin = read_model_text(model)
+    m = parse_model(text, origin)
+    system = system_for_model(m, out, step, coupling)
+    path = make_container(system, Path(out) / f"{m.name}_container_fmi{fmi}.fmu", fmi=fmi)
+    if check:
+        problems = validate(path)
+        if problems:
+            raise SystemExit(f"{path}: fmpy validation failed:\n" + "\n".join(problems))
+    return path
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--out", default="dist", help="output folder (default: dist)")
@@ -244,9 +265,18 @@ def main(argv=None):
     ap.add_argument("--only", action="append", choices=list(FMUS), help="build only this FMU (repeatable)")
     ap.add_argument("--no-validate", action="store_true", help="skip fmpy's modelDescription validation")
     ap.add_argument("--keep-stage", action="store_true", help="keep the staging folders (debugging)")
+    ap.add_argument("--container", action="append", type=int, choices=(2, 3), metavar="FMI",
+                    help="also build the FMU container of the whole system with this FMI version (repeatable)")
+    ap.add_argument("--coupling", default="jacobi", choices=("jacobi", "gauss-seidel"),
+                    help="coupling inside the container (default: jacobi)")
+    ap.add_argument("--step", type=float, default=1e-5, help="communication step of the container in s (default: 1e-5)")
     a = ap.parse_args(argv)
+    if a.container and a.only:
+        ap.error("--container needs both FMUs: leave out --only")
     for p in build_all(a.out, a.model, a.only, not a.no_validate, a.keep_stage):
         print(p)
+    for fmi in a.container or ():
+        print(build_container(a.out, a.model, fmi, a.step, a.coupling, not a.no_validate))
 
 
 if __name__ == "__main__":
