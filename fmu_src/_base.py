@@ -18,8 +18,6 @@ component's variables with pythonfmu and forwards the FMI calls:
 
 from __future__ import annotations
 
-import os
-import sys
 import traceback
 from pathlib import Path
 
@@ -28,39 +26,15 @@ from pythonfmu import Fmi2Causality, Fmi2Slave, Fmi2Variability, Integer, Real
 from pythonfmu.enums import Fmi2Initial, Fmi2Status
 
 from turbobearing.cosim.modelparams import UNITS
+from turbobearing.cosim.pythonfmu_exit import guard_pythonfmu_exit
 from turbobearing.errors import TurbobearingError
-
-_EXIT_GUARDS: dict[str, object] = {}
 
 
 def _guard_pythonfmu_exit(resources, model_identifier):
-    """Work around pythonfmu 0.7's use-after-free at process exit (Linux, Python hosts).
-
-    Its global ``std::shared_ptr<PyState>`` is destroyed by the C++ static destructors, then the ELF
-    destructor ``onLibraryUnload`` -> ``finalizePythonInterpreter()`` assigns to it again (heap
-    corruption, SIGABRT at exit in 30-50 % of runs once numba has compiled something). Calling the
-    exported ``finalizePythonInterpreter`` from Python's ``atexit`` (before the C exit handlers) empties
-    it first. Only where a Python host owns the interpreter (``sys.argv[0]`` non-empty; pythonfmu's own
-    embedded interpreter has ``['']``). ``TURBOBEARING_FMU_EXIT_GUARD=0`` disables it.
-    """
-    if not sys.platform.startswith("linux") or os.environ.get("TURBOBEARING_FMU_EXIT_GUARD", "1") == "0":
-        return
-    if not resources or not (sys.argv and sys.argv[0]):
-        return
-    lib = Path(resources).parent / "binaries" / "linux64" / f"{model_identifier}.so"
-    key = str(lib)
-    if key in _EXIT_GUARDS or not lib.is_file():
-        return
-    import atexit
-    import ctypes
-    try:
-        handle = ctypes.CDLL(key)  # the host's handle; also keeps the library mapped until exit
-        fn = handle.finalizePythonInterpreter
-    except (OSError, AttributeError):
-        return
-    fn.restype = None
-    _EXIT_GUARDS[key] = handle
-    atexit.register(fn)
+    """pythonfmu 0.7's exit crash (turbobearing.cosim.pythonfmu_exit), guarded from inside the FMU so that
+    any Python host is covered, not only our master."""
+    if resources:
+        guard_pythonfmu_exit(Path(resources).parent / "binaries" / "linux64" / f"{model_identifier}.so")
 
 
 def read_model_source(resources) -> str:

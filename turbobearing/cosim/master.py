@@ -15,6 +15,15 @@ Communication step methods:
   bearing force as F0 − K Δr − C Δv within the step; then every component steps. Connections into
   ``*.stiffness.*``/``*.damping.*`` inputs are used only by this method (the others hold forces).
 
+``inprocess=True`` runs turbobearing's own FMUs as their components in this process (no FMI, same
+results); any other FMU of the system (e.g. a housing model) still runs through FMI.
+
+Feedthrough order needs no loop of feedthrough components. A component whose FMU gives no output
+dependencies (FMI's "may depend on every input", the default of pythonfmu and other generators) can close
+such a loop without feeding through; the loop is then cut before it, so its outputs are passed on
+before its inputs are set at a communication point, as in Jacobi. A loop of components that declare
+feedthrough is an algebraic loop and an error.
+
 ``coefficients=True`` keeps the coefficient connections for jacobi and gauss-seidel too (a third-party
 host running our .ssd, e.g. libcosim, a Jacobi master, uses every connection).
 
@@ -34,7 +43,7 @@ import time as _time
 
 import numpy as np
 
-from turbobearing.cosim.slaves import CosimError, FmuSlave, InprocSlave
+from turbobearing.cosim.slaves import CosimError, FmuSlave, InprocSlave, has_component
 from turbobearing.cosim.system import METHODS, System
 from turbobearing.errors import ParameterError, check_range
 
@@ -70,7 +79,8 @@ class Master:
         self.slaves = {}
         try:
             for n, c in system.components.items():
-                self.slaves[n] = InprocSlave(n, c.source) if inprocess else FmuSlave(n, c.source, logging)
+                inproc = inprocess and has_component(c.source)
+                self.slaves[n] = InprocSlave(n, c.source) if inproc else FmuSlave(n, c.source, logging)
         except Exception:
             self.close()
             raise
@@ -104,6 +114,8 @@ class Master:
         while ft:
             ready = [n for n in ft if all(l.src.name in done or not l.from_feedthrough or l.src.name == n
                                           for l in self.links_into[n])]
+            if not ready:  # a loop: cut it before a component that only may feed through (module docstring)
+                ready = [n for n in ft if not self.slaves[n].declares_feedthrough][:1]
             if not ready:
                 raise CosimError(f"algebraic loop between feedthrough components {', '.join(ft)}")
             for n in ready:

@@ -1,8 +1,10 @@
 """The master's view of one component: an FMU through FMPy, or the same component in process.
 
 Both offer ``vr(name)``, ``reader(vrs)``/``writer(vrs)`` (pre-built closures moving a float64 buffer),
-``do_step``, ``get_state``/``set_state``/``free_state``, and ``feedthrough`` (names of outputs that
-depend directly on inputs, from the modelDescription's ModelStructure).
+``do_step``, ``get_state``/``set_state``/``free_state``, ``feedthrough`` (names of outputs that
+depend directly on inputs, from the modelDescription's ModelStructure) and ``declares_feedthrough``
+(False if some output gives no dependencies: FMI then means "may depend on every input", the default of
+FMU generators such as pythonfmu, which need not be true).
 """
 
 from __future__ import annotations
@@ -11,12 +13,12 @@ import ctypes
 import hashlib
 import os
 import shutil
-import sys
 import zipfile
 from pathlib import Path
 
 import numpy as np
 
+from turbobearing.cosim.pythonfmu_exit import guard_pythonfmu_exit
 from turbobearing.errors import TurbobearingError
 
 STATUS = ["ok", "warning", "discard", "error", "fatal", "pending"]
@@ -78,6 +80,7 @@ class FmuSlave:
         self.unzipdir = extract_once(self.fmu)
         self.vars = {v.name: v for v in self.md.modelVariables}
         self.feedthrough = feedthrough_outputs(self.md)
+        self.declares_feedthrough = all(u.dependencies is not None for u in self.md.outputs)
         self.messages: list[tuple[str, str]] = []
         self._cb = fmi2CallbackFunctions()
         self._cb.logger = fmi2CallbackLoggerTYPE(self._log)
@@ -86,6 +89,9 @@ class FmuSlave:
         self.f = FMU2Slave(guid=self.md.guid, unzipDirectory=str(self.unzipdir),
                            modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
         self.f.instantiate(callbacks=self._cb, loggingOn=logging)
+        # any pythonfmu FMU (ours guard themselves; third-party ones do not) would risk pythonfmu 0.7's
+        # crash at the exit of this process
+        guard_pythonfmu_exit(self.f.dll._name)
         self.fatal = False
         self.time = 0.0
         self._do_step = self.f.fmi2DoStep
@@ -182,9 +188,25 @@ class FmuSlave:
             self.f.fmi2FreeInstance(self.f.component)
         except Exception:
             pass
-        if sys.platform.startswith("linux") and hasattr(self.f.dll, "finalizePythonInterpreter") and sys.argv and sys.argv[0]:
-            pass  # the FMU's own atexit guard (fmu_src/_base.py) empties pythonfmu's state at exit
         self.f.freeLibrary()
+
+
+def _component_classes():
+    from turbobearing.cosim.bearing import FloatingRingComponent
+    from turbobearing.cosim.rotor import RotorComponent
+
+    return {"FloatingRingBearing": FloatingRingComponent, "BeamRotor": RotorComponent}
+
+
+def has_component(fmu) -> bool:
+    """True if ``fmu`` is one of turbobearing's FMUs (model name and embedded model file), whose component
+    the in-process mode runs without FMI."""
+    from fmpy import read_model_description
+
+    if read_model_description(str(fmu), validate=False).modelName not in _component_classes():
+        return False
+    with zipfile.ZipFile(fmu) as z:
+        return "resources/model.toml" in z.namelist()
 
 
 def component_for_fmu(fmu):
@@ -192,10 +214,7 @@ def component_for_fmu(fmu):
     the FMU's resources."""
     from fmpy import read_model_description
 
-    from turbobearing.cosim.bearing import FloatingRingComponent
-    from turbobearing.cosim.rotor import RotorComponent
-
-    classes = {"FloatingRingBearing": FloatingRingComponent, "BeamRotor": RotorComponent}
+    classes = _component_classes()
     md = read_model_description(str(fmu))
     if md.modelName not in classes:
         raise CosimError(f"{fmu}: in-process mode knows only turbobearing FMUs ({', '.join(classes)}), not {md.modelName!r}")
@@ -211,6 +230,7 @@ class InprocSlave:
         self.name = name
         self.c = component if component is not None else component_for_fmu(fmu)
         self.feedthrough = {v.name for v in self.c.vars if v.causality == "output" and v.depends_on}
+        self.declares_feedthrough = True
         self.fatal = False
         self.time = 0.0
         self.messages = []
