@@ -46,3 +46,18 @@ def test_state_rollback_restores_time_and_run(system):
         m.free_state(saved)
     assert np.array_equal(a[0], b[0]) and np.array_equal(a[1], b[1])
     assert not np.allclose(a[1][0], a[1][-1])  # the steps did something
+
+
+def test_a_loop_of_declared_feedthrough_is_an_algebraic_loop(system):
+    """The master cuts a feedthrough loop only before an FMU that declares no dependencies (see the
+    powertrain test); our bearings declare theirs, so bearing -> bearing -> bearing is refused."""
+    from turbobearing.cosim.slaves import CosimError
+    from turbobearing.cosim.system import System
+
+    loop = System(step=H, method="jacobi")
+    for b in ("turbine", "compressor"):
+        loop.add_component(b, system.components[b].source, **system.components[b].start_values)
+    loop.connect("turbine.force.x", "compressor.journal.x")
+    loop.connect("compressor.force.x", "turbine.journal.x")
+    with pytest.raises(CosimError, match="algebraic loop between feedthrough components turbine, compressor"):
+        Master(loop, inprocess=True)
