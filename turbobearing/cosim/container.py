@@ -79,8 +79,8 @@ def wiring(system: System, method: str | None = None, coefficients: bool = False
                              "(the implicit coupling needs turbobearing.cosim.Master)")
     if system.step is None:
         raise ParameterError("the system has no communication step (System.step): the container needs one")
-    check_step = float(system.step)
-    if not check_step > 0.0:
+    step = float(system.step)
+    if not step > 0.0:
         raise ParameterError(f"communication step System.step = {system.step!r} s must be positive")
     files: dict[str, Path] = {}
     mds = {}
@@ -119,7 +119,7 @@ def wiring(system: System, method: str | None = None, coefficients: bool = False
                 raise ParameterError(f"component {name!r}: start value for {k!r}, which its FMU does not have")
             starts.append([_instance(name), k, _start_text(val, types[k])])
     description = {
-        "step_size": check_step,
+        "step_size": step,
         "sequential": CONTAINER_METHODS[method],
         "mt": False,  # one thread per FMU is ~10x slower with Python FMUs: they all wait for one GIL
         "auto_link": False, "auto_input": False, "auto_output": False, "auto_parameter": False,
