@@ -124,7 +124,7 @@ class TbSlave(Fmi2Slave):
         self.component.time = float(start_time)
 
     def enter_initialization_mode(self):
-        pass
+        self.component.enter_init()
 
     def exit_initialization_mode(self):
         try:

@@ -47,10 +47,7 @@ def test_libcosim_runs_rotor_and_two_bearings_from_our_ssd(tmp_path):
     with Master(system, method="jacobi", coefficients=True, inprocess=True) as m:
         t, ours = m.run(stop, [f"rotor.{n}" for n in names] + ["turbine.ring.speed"])
     assert math.isclose(theirs[3], 30000 * math.pi / 30, rel_tol=1e-4)  # the .ssv start value reached the rotor (controller drive: friction lag)
-    # libcosim's run is physical: journal well inside the 15 um + 32.5 um clearances, ring at a floating-ring
-    # speed ratio, nose motion of the size ours has. (It does not equal our Jacobi run to rounding:
-    # libcosim's initialisation order differs -- the bearings' lazy initial state sees other inputs --
-    # which is not resolved yet.)
-    assert abs(theirs[2]) < 47.5e-6 and all(math.isfinite(x) for x in theirs)
-    assert 0.2 < ring / theirs[3] < 0.5
-    assert 0.3 < np.hypot(theirs[0], theirs[1]) / np.hypot(ours[-1, 0], ours[-1, 1]) < 3.0
+    # libcosim reads the rotor's outputs in initialisation mode and hands them to the bearings, which build
+    # their start state from them: the rotor computes them from its parameters there, so libcosim's run is
+    # ours to rounding
+    assert np.allclose([*theirs, ring], ours[-1], rtol=1e-8, atol=0.0)  # measured: 3e-10

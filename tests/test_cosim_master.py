@@ -61,3 +61,22 @@ def test_a_loop_of_declared_feedthrough_is_an_algebraic_loop(system):
     loop.connect("compressor.force.x", "turbine.journal.x")
     with pytest.raises(CosimError, match="algebraic loop between feedthrough components turbine, compressor"):
         Master(loop, inprocess=True)
+
+
+def test_rotor_outputs_follow_its_parameters_in_initialisation_mode():
+    """A host may read the rotor's outputs in initialisation mode and hand them to the bearings (libcosim
+    does): they must already be those of the parameters set, not the start values of the model file."""
+    from turbobearing.cosim.rotor import RotorComponent
+
+    model = load_model("tc-ffrb")
+    c = RotorComponent(model.source)
+    speed = c.vr("shaft.speed")
+    default = c.get([speed])[0]
+    c.set([c.vr("operation.from_rpm")], [30000.0])
+    c.enter_init()
+    in_init = c.get([speed])[0]
+    c.initialize(0.0)
+    after = c.get([speed])[0]
+    assert abs(default - model.operation.speed_start) < 1e-9 * default
+    assert abs(in_init - 30000 * np.pi / 30) < 1e-9 * in_init
+    assert in_init == after

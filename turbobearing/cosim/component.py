@@ -54,6 +54,9 @@ class Component:
     state_attributes: tuple[str, ...] = ()
     #: output groups refreshed (and checked finite) after every step; the others only when read
     checked_groups: tuple[int, ...] = ()
+    #: outputs follow the parameters already in initialisation mode: a host may read them there and pass
+    #: them on before the first step (libcosim does; the bearings build their start state from them)
+    outputs_in_init: bool = False
 
     def __init__(self):
         self.vars: list[Var] = []
@@ -64,6 +67,8 @@ class Component:
         self.stale: list[bool] = []
         self.was_set: np.ndarray = np.zeros(0, dtype=bool)
         self.initialized = False
+        self.in_init = False
+        self._built_with = None  # parameter values of a build made in initialisation mode
         self.time = 0.0
 
     # ------------------------------------------------------------------ declaration
@@ -91,6 +96,7 @@ class Component:
                                         dtype=np.int64)
         self.input_vrs = np.array([i for i, x in enumerate(self.vars) if x.causality == "input"], dtype=np.int64)
         self.output_vrs = np.array([i for i, x in enumerate(self.vars) if x.causality == "output"], dtype=np.int64)
+        self.param_vrs = np.array([i for i, x in enumerate(self.vars) if x.causality == "parameter"], dtype=np.int64)
         # outputs checked finite after a step: those outside groups and those of the checked groups
         self._checked_outputs = np.array([i for i in self.output_vrs
                                           if self.group_of[i] < 0 or self.group_of[i] in self.checked_groups],
@@ -122,6 +128,8 @@ class Component:
             self.stale[g] = True
 
     def get(self, vrs) -> list[float]:
+        if not self.initialized and self.in_init and self.outputs_in_init:
+            self._build_in_init()
         if self.initialized and True in self.stale:
             for i in vrs:
                 g = self.group_of[i]
@@ -146,10 +154,30 @@ class Component:
                 hi = "inf" if x.hi is None else f"{x.hi:g}"
                 raise ParameterError(f"parameter {x.name} = {val:g} {x.unit} is outside the allowed range [{lo}, {hi}]")
 
+    def enter_init(self) -> None:
+        self.in_init = True
+
+    def _build_in_init(self) -> None:
+        """Build from the current parameters (once per set of values) so that outputs read in
+        initialisation mode are those of the run; a bad parameter is reported at initialize()."""
+        params = self.v[self.param_vrs]
+        if self._built_with is not None and np.array_equal(params, self._built_with):
+            return
+        self._built_with = None
+        try:
+            self.check_parameters()
+            self._initialize()
+        except TurbobearingError:
+            return
+        self._built_with = params.copy()
+
     def initialize(self, start_time: float = 0.0) -> None:
         self.time = float(start_time)
-        self.check_parameters()
-        self._initialize()
+        if self._built_with is None or not np.array_equal(self.v[self.param_vrs], self._built_with):
+            self.check_parameters()
+            self._initialize()
+        self._built_with = None
+        self.in_init = False
         self.initialized = True
         self._inputs_changed()
 

@@ -37,6 +37,7 @@ _COEF = ("stiffness.xx", "stiffness.xy", "stiffness.yx", "stiffness.yy",
 
 class RotorComponent(Component):
     state_attributes = ("y", "h_int", "work")
+    outputs_in_init = True  # the bearings' start state is built from the shaft speed a host hands on
 
     def __init__(self, model_source: str):
         super().__init__()

@@ -258,7 +258,7 @@ class InprocSlave:
         self.c.time = t0
 
     def enter_init(self):
-        pass
+        self.c.enter_init()
 
     def exit_init(self):
         self._guard("exitInitializationMode", self.c.initialize, self.c.time)
