@@ -71,6 +71,16 @@ D = {name: N_FORCE + i for i, name in enumerate(DIAG_NAMES)}
  D_CAV_O, D_CONT_I, D_CONT_O, D_STARVED) = [D[n] for n in DIAG_NAMES]
 N_OUT = N_FORCE + len(DIAG_NAMES)
 
+# Convergence tolerance of the direct Reynolds films (largest change per sweep relative to the pressure
+# range). The film force must be a smooth function of the kinematics to well below what the callers'
+# finite differences resolve: the time integrator's Jacobian perturbs a journal or ring position by
+# 1e-7 of max(|x|, 1 µm), i.e. down to ~1e-8 of the clearance (a force change of ~1e-8 of the force),
+# and the steady-state root finder by ~1e-8 of its unknowns. The solution left by the iteration is off by
+# a few times the tolerance (SOR converges geometrically at ~0.85 per sweep), so 1e-11 keeps the
+# solver's error two to three decades under those differences (measured: d F/d x at a 1e-13 m step
+# within 0.1 %; at 1e-9 it was 8 % off and the steady-state solver failed to converge).
+DIRECT_FILM_TOL = 1e-11
+
 
 @njit(cache=True)
 def operating_geometry(p, t_inner, t_outer):
@@ -226,8 +236,7 @@ def _pack_film(film, model, which, feed_holes):
     circ = (fg.CircumferentialGroove(0.0, film.circumferential_groove_width),) if film.circumferential_groove_width > 0 else ()
     geo = fg.FilmGeometry(D=film.diameter, L=film.length, c=film.clearance, axial_grooves=grooves,
                           circumferential_grooves=circ, holes=holes)
-    # a tight tolerance: the integrator differentiates the forces numerically
-    return pack_reynolds_flat(geo, fg.Grid(*film.grid), cavitation=film.cavitation, tol=1e-9, contact=contact)
+    return pack_reynolds_flat(geo, fg.Grid(*film.grid), cavitation=film.cavitation, tol=DIRECT_FILM_TOL, contact=contact)
 
 
 class FloatingRingBearing(Bearing):

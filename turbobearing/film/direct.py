@@ -39,7 +39,10 @@ from turbobearing.film.contact import C_KE, C_MU, C_SIGMA, N_CONTACT, pack_conta
 from turbobearing.film.geometry import OUTER, FilmGeometry, Grid, _surface, check_geometry, check_grid, pack_features
 from turbobearing.film.kinematics import TWO_PI, film_power, line_of_centres
 from turbobearing.film.loads import integrate
-from turbobearing.film.reynolds import MODEL_JFO, MODEL_REYNOLDS, coefficients, optimal_omega, set_boundaries, sor, streamer_fill
+from turbobearing.film.reynolds import (
+    MODEL_JFO, MODEL_REYNOLDS, coefficients, optimal_omega, rb_scratch_size, set_boundaries, sor, sor_red_black, streamer_fill,
+    supply_injection,
+)
 from turbobearing.film.roughness import N_ROUGH, R_SIGMA, pack_roughness
 from turbobearing.film.thickness import film_field, z_nodes
 
@@ -50,7 +53,7 @@ N_SETTINGS = F_CONTACT + N_CONTACT
 A_TX, A_TY, A_VTX, A_VTY, A_ALPHA_IN, A_ALPHA_OUT, A_DT, A_MOLD_OK = range(8)
 N_AUX = 8
 # workspace tuple positions
-W_P, W_G, W_MOLD, W_H, W_HT, W_HB, W_MASK, W_AE, W_AN, W_CE, W_TA, W_TB, W_ID, W_RR, W_F, W_AUX = range(16)
+W_P, W_G, W_MOLD, W_H, W_HT, W_HB, W_MASK, W_AE, W_AN, W_CE, W_TA, W_TB, W_ID, W_RR, W_F, W_AUX, W_SW, W_RB = range(18)
 
 
 def pack_reynolds(geometry: FilmGeometry, grid: Grid = Grid(), cavitation="reynolds", p_cav=0.0, tol=1e-6,
@@ -104,7 +107,7 @@ def new_workspace(grid: Grid):
     n, m = grid.n_phi, grid.n_z
     f = lambda: np.zeros((m, n))  # noqa: E731
     return (f(), np.ones((m, n)), f(), f(), f(), f(), np.zeros((m, n), dtype=np.int8), f(), f(), f(), f(), f(),
-            f(), f(), np.zeros((2, m, n)), np.zeros(N_AUX))
+            f(), f(), np.zeros((2, m, n)), np.zeros(N_AUX), f(), np.zeros(rb_scratch_size(n, m)))
 
 
 def set_tilt(ws, tx, ty, vtx=0.0, vty=0.0):
@@ -139,7 +142,7 @@ def commit(ws):
 def reynolds_film(ex, ey, vex, vey, w_in, w_out, D, L, c, mu, p_s, prm, ws, out):
     """Direct finite-difference Reynolds film; see the module docstring."""
     fp, cos_t, sin_t, zeta, ag, cg, sh, hmap, rough = prm
-    P, G, MOLD, H, Ht, HB, mask, AE, AN, CE, TA, TB, ID, RR, F, aux = ws
+    P, G, MOLD, H, Ht, HB, mask, AE, AN, CE, TA, TB, ID, RR, F, aux, SW, RB = ws
     R = 0.5 * D
     model = int(fp[F_MODEL])
     dt = aux[A_DT]
@@ -149,7 +152,7 @@ def reynolds_film(ex, ey, vex, vey, w_in, w_out, D, L, c, mu, p_s, prm, ws, out)
     omega_f = psi_dot if (model == MODEL_JFO and not transient) else 0.0
     film_field(ex, ey, vex, vey, aux[A_TX], aux[A_TY], aux[A_VTX], aux[A_VTY], c, D, L, aux[A_ALPHA_IN],
                aux[A_ALPHA_OUT], w_in, w_out, omega_f, cos_t, sin_t, zeta, ag, cg, sh, hmap,
-               int(fp[F_MAP_SURF]), H, Ht, mask, F)
+               int(fp[F_MAP_SURF]), H, Ht, mask, F, SW)
     s_hat = rough[R_SIGMA] / c
     if transient and aux[A_MOLD_OK] == 0.0:
         # no history yet: start from a full film of the present shape
@@ -165,9 +168,14 @@ def reynolds_film(ex, ey, vex, vey, w_in, w_out, D, L, c, mu, p_s, prm, ws, out)
                  AE, AN, CE, TA, TB, HB, ID, RR)
     psc = mu * (R / c) ** 2
     p_cav = fp[F_P_CAV]
-    set_boundaries(P, G, mask, -p_cav / psc, (p_s - p_cav) / psc)
-    iters, change = sor(P, G, mask, AE, AN, CE, TA, TB, ID, RR, model, fp[F_OMEGA_P], fp[F_OMEGA_G], fp[F_TOL],
-                        int(fp[F_MAX_ITER]))
+    p_sup = (p_s - p_cav) / psc
+    set_boundaries(P, G, mask, -p_cav / psc, p_sup)
+    if model == MODEL_REYNOLDS and n_z > 2:
+        iters, change = sor_red_black(P, mask, AE, AN, ID, RR, SW, p_sup, fp[F_OMEGA_P], fp[F_TOL], int(fp[F_MAX_ITER]), RB)
+    else:
+        iters, change = sor(P, G, mask, AE, AN, CE, TA, TB, ID, RR, SW, p_sup, model, fp[F_OMEGA_P], fp[F_OMEGA_G],
+                            fp[F_TOL], int(fp[F_MAX_ITER]))
+    q_part = supply_injection(P, G, mask, AE, AN, CE, TA, TB, RR, SW, model) if sh.shape[0] > 0 else 0.0
     if model == MODEL_REYNOLDS:
         streamer_fill(P, G, mask, CE)
     if n_z > 2:
@@ -178,6 +186,9 @@ def reynolds_film(ex, ey, vex, vey, w_in, w_out, D, L, c, mu, p_s, prm, ws, out)
     integrate(P, G, H, mask, AE, AN, CE, TA, TB, cos_t, sin_t, zeta, R, L, c, mu, p_cav, w_in, w_out,
               fp[F_H_FLOOR], fp[F_FULL_SHEAR] > 0.0, fp[F_CONTACT + C_SIGMA], fp[F_CONTACT + C_KE],
               fp[F_CONTACT + C_MU], out)
+    # what the partly covered hole nodes inject (the fully covered ones are counted by integrate)
+    width = L if n_z == 1 else L / (n_z - 1)
+    out[o.Q_IN] += c * R * (TWO_PI / H.shape[1]) / 12.0 * width * q_part
     out[o.EPS] = eps
     out[o.POWER] = film_power(out[o.T_INNER], out[o.T_OUTER], w_in, w_out, out[o.FX], out[o.FY], vex, vey)
     out[o.OMEGA_E] = w_in + w_out - 2.0 * psi_dot

@@ -6,7 +6,8 @@ both tuples into flat arrays once and rebuilds the same arrays as views inside t
 solver runs unchanged on memory the bearing owns (warm starts persist between calls).
 
     prm_flat: [header (N_HDR) | fp | cos θ | sin θ | ζ | axial grooves | circ. grooves | holes | map | roughness]
-    ws_flat:  [P | G | MOLD | H | Ht | HB | AE | AN | CE | TA | TB | ID | RR (m×n each) | F (2×m×n) | aux | mask (int8)]
+    ws_flat:  [P | G | MOLD | H | Ht | HB | AE | AN | CE | TA | TB | ID | RR | SW (m×n each) | F (2×m×n) | aux |
+               red-black scratch | mask (int8)]
 """
 
 from __future__ import annotations
@@ -15,10 +16,11 @@ import numpy as np
 from numba import njit
 
 from turbobearing.film.direct import N_AUX, A_ALPHA_IN, A_ALPHA_OUT, pack_reynolds, reynolds_film
+from turbobearing.film.reynolds import rb_scratch_size
 
 H_N, H_M, H_NAG, H_NCG, H_NSH, H_MH, H_NH, H_NFP, H_NROUGH = range(9)
 N_HDR = 9
-_N_FIELDS = 13  # m×n float fields before F
+_N_FIELDS = 14  # m×n float fields before F
 
 
 def pack_reynolds_flat(geometry, grid, **kw):
@@ -30,7 +32,7 @@ def pack_reynolds_flat(geometry, grid, **kw):
     prm_flat = np.concatenate([hdr, fp, cos_t, sin_t, zeta, ag.ravel(), cg.ravel(), sh.ravel(), hmap.ravel(), rough])
     n, m = cos_t.size, zeta.size
     mask_words = -(-m * n // 8)  # int8 mask stored in whole float64 words
-    ws_flat = np.zeros(_N_FIELDS * m * n + 2 * m * n + N_AUX + mask_words)
+    ws_flat = np.zeros(_N_FIELDS * m * n + 2 * m * n + N_AUX + rb_scratch_size(n, m) + mask_words)
     ws_flat[m * n:2 * m * n] = 1.0  # fill ratio: a full film to start from
     return prm_flat, ws_flat
 
@@ -69,9 +71,12 @@ def _views(prm, ws):
     k += 2 * mn
     aux = ws[k:k + N_AUX]
     k += N_AUX
+    nrb = rb_scratch_size(n, m)
+    rb = ws[k:k + nrb]
+    k += nrb
     mask = ws[k:].view(np.int8)[:mn].reshape((m, n))
     prm_t = (fp, cos_t, sin_t, zeta, ag, cg, sh, hmap, rough)
-    ws_t = (f[0], f[1], f[2], f[3], f[4], f[5], mask, f[6], f[7], f[8], f[9], f[10], f[11], f[12], F, aux)
+    ws_t = (f[0], f[1], f[2], f[3], f[4], f[5], mask, f[6], f[7], f[8], f[9], f[10], f[11], f[12], F, aux, f[13], rb)
     return prm_t, ws_t
 
 

@@ -27,12 +27,24 @@ Cavitation models
 
 The convergence criterion is the largest change of P in a sweep relative to the range of P in the
 film, and the largest change of g; both must fall below ``tol``.  Iterations and that final change are reported.
+
+Partly covered supply-hole nodes (weight 0 < w < 1, see ``thickness``) solve the blend
+(1 - w) (flow balance) + w sum(a) (P_s - P) = 0 in both models.
+
+Solvers
+* ``sor_red_black`` (Reynolds model, finite films): red-black projected SOR on a copy of the field in
+  colour-contiguous storage, every colour of a row one unit-stride stream that the compiler turns into
+  SIMD code (about 1 ns per node and sweep on AVX2/AVX-512, against 5 ns for the natural layout).  With
+  an odd number of circumferential nodes the last column (the periodic seam, where the two colours
+  would meet) is a third colour, relaxed after the other two.  The same iteration as the red-black
+  ordering of ``sor``, so the same rate.
+* ``sor`` (both models, also the long bearing): the general sweep in natural storage.
 """
 
 import math
 
 import numpy as np
-from numba import njit
+from numba import njit, uint64
 
 from turbobearing.film.roughness import mean_gap, phi_s, phi_x, phi_z
 from turbobearing.film.thickness import FREE
@@ -111,8 +123,10 @@ def coefficients(H, Ht, dl2, om_m, om_d, dt, mold, model, transient, h_floor, ro
 
 @njit(cache=True)
 def set_boundaries(P, G, mask, p_end, p_supply):
-    """Dirichlet values: film ends at ambient, supply features at p_s (both relative to p_cav)."""
+    """Dirichlet values: film ends at ambient, supply features at p_s (both relative to p_cav; a supply
+    below the cavitation pressure is held at it: the liquid cannot be below that pressure)."""
     n_z, n = P.shape
+    p_supply = max(p_supply, 0.0)
     for j in range(n_z):
         for i in range(n):
             m = mask[j, i]
@@ -124,7 +138,7 @@ def set_boundaries(P, G, mask, p_end, p_supply):
 
 
 @njit(cache=True)
-def sor(P, G, mask, AE, AN, CE, TA, TB, ID, RR, model, omega_p, omega_g, tol, max_iter):
+def sor(P, G, mask, AE, AN, CE, TA, TB, ID, RR, SW, p_supply, model, omega_p, omega_g, tol, max_iter):
     """Gauss–Seidel SOR sweeps until converged; returns (iterations, final relative change).
 
     Works on flat views (linear index k = j n + i, neighbours k +- 1 and k +- n); the film-end rows
@@ -141,6 +155,8 @@ def sor(P, G, mask, AE, AN, CE, TA, TB, ID, RR, model, omega_p, omega_g, tol, ma
     tb = TB.reshape(-1)
     idg = ID.reshape(-1)
     rr = RR.reshape(-1)
+    sw = SW.reshape(-1)
+    psup = max(p_supply, 0.0)
     two_d = n_z > 1
     j0 = 1 if two_d else 0
     j1 = n_z - 1 if two_d else 1
@@ -184,8 +200,12 @@ def sor(P, G, mask, AE, AN, CE, TA, TB, ID, RR, model, omega_p, omega_g, tol, ma
                 if two_d:
                     snb += an[k] * p[k + n] + an[k - n] * p[k - n]
                 pk = p[k]
+                wk = sw[k]
                 if not jfo:
-                    pn = pk + omega_p * ((snb - rr[k]) * idg[k] - pk)
+                    pg = (snb - rr[k]) * idg[k]
+                    if wk > 0.0:
+                        pg = (1.0 - wk) * pg + wk * psup
+                    pn = pk + omega_p * (pg - pk)
                     if pn < 0.0:
                         pn = 0.0
                     d = abs(pn - pk)
@@ -204,7 +224,10 @@ def sor(P, G, mask, AE, AN, CE, TA, TB, ID, RR, model, omega_p, omega_g, tol, ma
                 fw_const = cw * g[kw] if cw > 0.0 else 0.0
                 alpha = (ce if ce > 0.0 else 0.0) - (cw if cw < 0.0 else 0.0) + ta[k]
                 beta = fe_const - fw_const + tb[k]
-                pn = pk + omega_p * ((snb - alpha - beta) * idg[k] - pk)  # full-film trial, g_k = 1
+                pg = (snb - alpha - beta) * idg[k]  # full-film trial, g_k = 1
+                if wk > 0.0:
+                    pg = (1.0 - wk) * pg + wk * psup
+                pn = pk + omega_p * (pg - pk)
                 if pn > 0.0:
                     d = abs(pn - pk)
                     if d > dp:
@@ -223,7 +246,8 @@ def sor(P, G, mask, AE, AN, CE, TA, TB, ID, RR, model, omega_p, omega_g, tol, ma
                         dp = pk
                     p[k] = 0.0
                     pl = 0.0
-                    gn = (snb - beta) / alpha if alpha > 0.0 else 1.0
+                    src = wk / ((1.0 - wk) * idg[k]) * psup if (wk > 0.0 and idg[k] > 0.0) else 0.0
+                    gn = (snb - beta + src) / alpha if alpha > 0.0 else 1.0
                     gn = g[k] + omega_g * (gn - g[k])
                     if gn > 1.0:
                         gn = 1.0
@@ -242,6 +266,238 @@ def sor(P, G, mask, AE, AN, CE, TA, TB, ID, RR, model, omega_p, omega_g, tol, ma
         if change <= tol:
             break
     return it, change
+
+
+# ------------------------------------------------------------------------------------------------
+# red-black projected SOR for the Reynolds model in colour-contiguous storage
+_FM = {"nsz", "arcp", "contract", "afn", "reassoc"}  # no nnan/ninf: non-finite inputs stay visible
+N_RB_ARRAYS = 14  # per colour: p, aE, aW, aN, aS, 1/diag (blended), offset (blended) -> 7 x 2 colours
+
+
+@njit(cache=True)
+def rb_scratch_size(n_phi, n_z):
+    """Length of the scratch vector ``sor_red_black`` works in."""
+    return N_RB_ARRAYS * n_z * (n_phi // 2)
+
+
+@njit(cache=True)
+def _node_coefficients(P, mask, ID, RR, SW, psup, j, i):
+    """(1/diag, offset) of node (j, i): the update is P <- P + omega (snb / diag - offset - P), with the
+    supply blend folded in; a Dirichlet node gets (0, -P) and stays where it is."""
+    if mask[j, i] != 0:
+        return 0.0, -P[j, i]
+    w = SW[j, i]
+    idg = (1.0 - w) * ID[j, i]
+    return idg, idg * RR[j, i] - w * psup
+
+
+@njit(cache=True, fastmath=_FM)
+def _rb_row(pc, po, aE, aW, aN, aS, idg, q, b, e0, w0, bn, bs, count, omega):
+    """Relax ``count`` nodes of one colour in one row; unsigned offsets so that the compiler sees unit
+    strides (signed indices carry numba's negative-index wraparound, which defeats vectorisation)."""
+    for m in range(count):
+        um = uint64(m)
+        k = b + um
+        snb = aE[k] * po[e0 + um] + aW[k] * po[w0 + um] + aN[k] * po[bn + um] + aS[k] * po[bs + um]
+        pk = pc[k]
+        pn = pk + omega * (snb * idg[k] - q[k] - pk)
+        pc[k] = 0.0 if pn < 0.0 else pn  # NaN stays NaN
+
+
+@njit(cache=True, fastmath=_FM)
+def _rb_row_check(pc, po, aE, aW, aN, aS, idg, q, b, e0, w0, bn, bs, count, omega, acc):
+    """``_rb_row`` that also gathers the largest change and the range of the free-node pressures."""
+    dp = acc[0]
+    pm = acc[1]
+    pl = acc[2]
+    for m in range(count):
+        um = uint64(m)
+        k = b + um
+        snb = aE[k] * po[e0 + um] + aW[k] * po[w0 + um] + aN[k] * po[bn + um] + aS[k] * po[bs + um]
+        pk = pc[k]
+        pn = pk + omega * (snb * idg[k] - q[k] - pk)
+        pn = 0.0 if pn < 0.0 else pn
+        pc[k] = pn
+        d = abs(pn - pk)
+        dp = d if d > dp else dp
+        free = idg[k] > 0.0
+        v = pn if free else 0.0
+        pm = v if v > pm else pm
+        v = pn if free else 1e300
+        pl = v if v < pl else pl
+    acc[0] = dp
+    acc[1] = pm
+    acc[2] = pl
+
+
+@njit(cache=True)
+def _relax_one(pk, snb, idg, q, omega, check, acc):
+    pn = pk + omega * (snb * idg - q - pk)
+    if pn < 0.0:
+        pn = 0.0
+    if check:
+        acc[0] = max(acc[0], abs(pn - pk))
+        if idg > 0.0:
+            acc[1] = max(acc[1], pn)
+            acc[2] = min(acc[2], pn)
+    return pn
+
+
+@njit(cache=True)
+def sor_red_black(P, mask, AE, AN, ID, RR, SW, p_supply, omega, tol, max_iter, RB):
+    """Projected red-black SOR of the Reynolds model (n_z >= 3); returns (iterations, final change).
+
+    Same equations, boundary handling and convergence measure as ``sor`` for the Reynolds model.  The
+    measure (two reductions over the film) costs three times a plain sweep, which the compiler turns
+    into SIMD code only without them, so it is not taken every sweep: from the change at the last two
+    checks the geometric rate of the iteration predicts how many sweeps are still needed, and the next
+    check comes after that many (at least 2, at most 24; the first after one sweep, then after 4 more).  The result is the same
+    deterministic function of the inputs and the warm start; it may do a few sweeps more than needed,
+    never fewer.  ``RB``: scratch of ``rb_scratch_size``.
+
+    Colour c of row j holds the nodes i = i0 + 2 m (i0 = (j + c) mod 2, m < hw = n // 2) in
+    RB[c sz + j hw + m]; their east/west neighbours are m + i0 and m + i0 - 1 of the other colour in
+    the same row, north/south neighbours m of the other colour in the rows above and below.  One node
+    per row and colour wraps around the periodic seam: with n odd it meets the seam column n - 1 (a
+    third colour, relaxed in natural storage after the other two), with n even the other colour's
+    first or last node.
+    """
+    n_z, n = P.shape
+    hw = n // 2
+    odd = n % 2 == 1
+    sz = n_z * hw
+    psup = max(p_supply, 0.0)
+    # gather: pressures and per-node coefficients into colour-contiguous storage
+    for c in range(2):
+        for j in range(n_z):
+            i0 = (j + c) & 1
+            for m in range(hw):
+                i = i0 + 2 * m
+                k = c * sz + j * hw + m
+                RB[k] = P[j, i]
+                if 0 < j < n_z - 1:
+                    iw = i - 1 if i > 0 else n - 1
+                    idg, q = _node_coefficients(P, mask, ID, RR, SW, psup, j, i)
+                    RB[2 * sz + k] = AE[j, i]
+                    RB[4 * sz + k] = AE[j, iw]
+                    RB[6 * sz + k] = AN[j, i]
+                    RB[8 * sz + k] = AN[j - 1, i]
+                    RB[10 * sz + k] = idg
+                    RB[12 * sz + k] = q
+                else:
+                    for f in range(1, 7):
+                        RB[2 * f * sz + k] = 0.0
+                    RB[12 * sz + k] = -P[j, i]
+    acc = np.zeros(3)
+    it = 0
+    change = 1.0
+    next_check = 1  # a warm start that already solves the problem costs one sweep
+    it_prev = 0
+    change_prev = 0.0
+    for it in range(1, max_iter + 1):
+        check = it >= next_check or it == max_iter
+        acc[0] = 0.0
+        acc[1] = 0.0
+        acc[2] = 1e300
+        for c in range(2):
+            pc = RB[c * sz:(c + 1) * sz]
+            po = RB[(1 - c) * sz:(2 - c) * sz]
+            aE = RB[(2 + c) * sz:(3 + c) * sz]
+            aW = RB[(4 + c) * sz:(5 + c) * sz]
+            aN = RB[(6 + c) * sz:(7 + c) * sz]
+            aS = RB[(8 + c) * sz:(9 + c) * sz]
+            idg = RB[(10 + c) * sz:(11 + c) * sz]
+            q = RB[(12 + c) * sz:(13 + c) * sz]
+            for j in range(1, n_z - 1):
+                i0 = (j + c) & 1
+                b = j * hw
+                # the unit-stride run: all nodes but the one at the seam
+                m0 = 1 if i0 == 0 else 0
+                ub = uint64(b + m0)
+                ue = uint64(b + m0 + i0)
+                uw = uint64(b + m0 + i0 - 1)
+                un = uint64(b + hw + m0)
+                us = uint64(b - hw + m0)
+                if check:
+                    _rb_row_check(pc, po, aE, aW, aN, aS, idg, q, ub, ue, uw, un, us, hw - 1, omega, acc)
+                else:
+                    _rb_row(pc, po, aE, aW, aN, aS, idg, q, ub, ue, uw, un, us, hw - 1, omega)
+                # the seam node of this row and colour
+                if i0 == 0:
+                    k = b
+                    wrap = P[j, n - 1] if odd else po[b + hw - 1]
+                    snb = aE[k] * po[b] + aW[k] * wrap
+                else:
+                    k = b + hw - 1
+                    wrap = P[j, n - 1] if odd else po[b]
+                    snb = aE[k] * wrap + aW[k] * po[b + hw - 1]
+                m = k - b
+                snb += aN[k] * po[b + hw + m] + aS[k] * po[b - hw + m]
+                pc[k] = _relax_one(pc[k], snb, idg[k], q[k], omega, check, acc)
+        if odd:
+            # seam column n - 1, sequential along z: west (j, n - 2) is the last node of its colour,
+            # east (j, 0) the first of its colour
+            for j in range(1, n_z - 1):
+                pw = RB[((n - 2 + j) & 1) * sz + j * hw + hw - 1]
+                pe = RB[(j & 1) * sz + j * hw]
+                snb = AE[j, n - 1] * pe + AE[j, n - 2] * pw + AN[j, n - 1] * P[j + 1, n - 1] + AN[j - 1, n - 1] * P[j - 1, n - 1]
+                idg, q = _node_coefficients(P, mask, ID, RR, SW, psup, j, n - 1)
+                P[j, n - 1] = _relax_one(P[j, n - 1], snb, idg, q, omega, check, acc)
+        if check:
+            dp, pm, pl = acc[0], acc[1], acc[2]
+            span = pm - pl if pm - pl > 1e-9 * pm else pm
+            change = dp / span if span > 0.0 else (0.0 if dp == 0.0 else 1.0)
+            if change <= tol:
+                break
+            jump = 4
+            if it_prev > 0 and 0.0 < change < change_prev:
+                rate = math.log(change / change_prev) / (it - it_prev)  # < 0
+                need = math.log(tol / change) / rate
+                jump = 24 if need > 24.0 else (2 if need < 2.0 else int(math.ceil(need)))
+            it_prev = it
+            change_prev = change
+            next_check = it + jump
+    # scatter back
+    for c in range(2):
+        for j in range(n_z):
+            i0 = (j + c) & 1
+            for m in range(hw):
+                P[j, i0 + 2 * m] = RB[c * sz + j * hw + m]
+    return it, change
+
+
+@njit(cache=True)
+def supply_injection(P, G, mask, AE, AN, CE, TA, TB, RR, SW, model):
+    """Sum over the partly covered supply nodes of what they inject, -(node flow balance), in the
+    solver's units (times c R dphi/12 and the row width it is m^3/s).  Reynolds model: the balance of
+    the solved equation (full film; a node held at the cavitation pressure injects nothing); JFO: the
+    upwinded balance with the fill ratio, so the mass balance of the film stays exact."""
+    n_z, n = P.shape
+    two_d = n_z > 1
+    tot = 0.0
+    for j in range(n_z):
+        for i in range(n):
+            if mask[j, i] != FREE or SW[j, i] <= 0.0:
+                continue
+            iw = i - 1 if i > 0 else n - 1
+            ie = i + 1 if i < n - 1 else 0
+            pk = P[j, i]
+            snb = AE[j, i] * P[j, ie] + AE[j, iw] * P[j, iw]
+            asum = AE[j, i] + AE[j, iw]
+            if two_d:
+                snb += AN[j, i] * P[j + 1, i] + AN[j - 1, i] * P[j - 1, i]
+                asum += AN[j, i] + AN[j - 1, i]
+            if model == MODEL_JFO:
+                ce = CE[j, i]
+                cw = CE[j, iw]
+                out = ce * (G[j, i] if ce > 0.0 else G[j, ie]) - cw * (G[j, iw] if cw > 0.0 else G[j, i])
+                r = snb - asum * pk - out - (TA[j, i] * G[j, i] + TB[j, i])
+            else:
+                if pk <= 0.0:
+                    continue
+                r = snb - asum * pk - RR[j, i]
+            tot -= r
+    return tot
 
 
 @njit(cache=True)

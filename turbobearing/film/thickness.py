@@ -17,6 +17,16 @@ feature field F_k under rotation, -w_k dF_k/dtheta, uses the same central differ
 term of the solver: a film seen from the inertial frame and from a frame turning with a grooved
 member then gives the same discrete equations (only the smooth eccentric part is differentiated
 analytically).
+
+Supply holes are pressure boundaries whose edge the grid does not resolve.  A node whose cell the hole
+covers completely holds p_s (mask ``SUPPLY``); a node it covers in part stays a film node with a
+supply weight 0 < w < 1 (``SW``), and the solver blends its flow balance with the supply condition,
+(1 - w) (flow balance) + w sum(a) (p_s - p) = 0, i.e. a conductance w/(1 - w) sum(a) to the supply.
+The weight is the hole's footprint seen through the node's bilinear hat function (the finite-element
+"tent" over the neighbouring cells, a partition of unity: the weights of all nodes add up to the hole
+area over the cell area).  It is a C1 function of the hole's angle, so a hole turning with the ring
+changes the film continuously; a footprint test of the node centres would switch nodes on and off
+and make the film force jump hundreds of thousands of times per second at turbocharger ring speeds.
 """
 
 import math
@@ -64,12 +74,13 @@ def _cell_overlap(theta, dphi, start, arc):
 
 @njit(cache=True)
 def film_field(ex, ey, vex, vey, tx, ty, vtx, vty, c, D, L, alpha_in, alpha_out, w_in, w_out, omega_f,
-               cos_t, sin_t, zeta, ag, cg, sh, hmap, map_surf, H, Ht, mask, F):
-    """Fill H = h/c, Ht = (dh/dt in the omega_f frame)/c (1/s) and the boundary mask, shape (n_z, n_phi).
+               cos_t, sin_t, zeta, ag, cg, sh, hmap, map_surf, H, Ht, mask, F, SW):
+    """Fill H = h/c, Ht = (dh/dt in the omega_f frame)/c (1/s), the boundary mask and the supply weights
+    SW of partly covered hole nodes, all of shape (n_z, n_phi).
 
     ``hmap``: additive thickness (m) in the map member's frame, or an array of shape (0, 0).
     ``F``: scratch array (2, n_z, n_phi) for the feature fields of the inner and outer member (m).
-    Returns nothing; mask: 0 free, 1 film end (ambient), 2 supply (p_s).
+    Returns nothing; mask: 0 free, 1 film end (ambient), 2 supply (p_s); SW in [0, 1), 0 off the holes.
     """
     n_z, n = H.shape
     dphi = TWO_PI / n
@@ -87,6 +98,7 @@ def film_field(ex, ey, vex, vey, tx, ty, vtx, vty, c, D, L, alpha_in, alpha_out,
             H[j, i] = 1.0 - (exz * ct + eyz * st) / c
             Ht[j, i] = (-(vxz * ct + vyz * st) + omega_f * (exz * st - eyz * ct)) / c
             mask[j, i] = FREE
+            SW[j, i] = 0.0
         if n_z > 1 and (j == 0 or j == n_z - 1):
             for i in range(n):
                 mask[j, i] = END
@@ -170,30 +182,91 @@ def film_field(ex, ey, vex, vey, tx, ty, vtx, vty, c, D, L, alpha_in, alpha_out,
             if not hit:
                 for i in range(n):
                     mask[best, i] = SUPPLY
-    # supply holes: footprint (R dtheta)^2 + (z - z_h)^2 <= (d/2)^2, at least the nearest node
+    # supply holes: footprint seen through each node's hat function (see the module docstring)
+    if sh.shape[0] > 0:
+        _hole_weights(sh, L, R, alpha_in, alpha_out, zeta, mask, SW)
+
+
+@njit(cache=True)
+def _hat_cdf(u, d):
+    """Integral from -inf to u of the unit-area hat of half-width d centred at 0 (C1, piecewise quadratic)."""
+    if u <= -d:
+        return 0.0
+    if u >= d:
+        return 1.0
+    if u <= 0.0:
+        v = (u + d) / d
+        return 0.5 * v * v
+    v = (d - u) / d
+    return 1.0 - 0.5 * v * v
+
+
+# 4-point Gauss–Legendre on [-1, 1]
+_GL_X = (-0.8611363115940526, -0.3399810435848563, 0.3399810435848563, 0.8611363115940526)
+_GL_W = (0.3478548451374538, 0.6521451548625461, 0.6521451548625461, 0.3478548451374538)
+
+
+@njit(cache=True)
+def _hole_weights(sh, L, R, alpha_in, alpha_out, zeta, mask, SW):
+    """Add each hole's weight to the free nodes it reaches; a node it covers completely becomes SUPPLY.
+
+    w(i, j) = integral of hat_theta(x - x_i) hat_z(z - z_j) over the hole's disc (hats of unit area,
+    half-widths one node spacing): the z integral by Gauss–Legendre over the two halves of the z hat
+    cut to the disc, the circumferential one exactly (difference of the hat's integral at the chord
+    ends).  Exact in the hole angle for any fixed quadrature, hence smooth as the member turns."""
+    n_z, n = mask.shape
+    dphi = TWO_PI / n
+    dx = R * dphi
+    if n_z > 1:
+        dz = L / (n_z - 1)
+    else:
+        dz = 0.0
     for k in range(sh.shape[0]):
-        surf = int(sh[k, SH_SURF])
-        alpha = alpha_in if surf == 0 else alpha_out
+        alpha = alpha_in if int(sh[k, SH_SURF]) == 0 else alpha_out
         ac = sh[k, SH_ANGLE] + alpha
         rad = 0.5 * sh[k, SH_D] * L
-        hit = False
-        best_i = 0
-        best_j = 0
-        best_d = 1e300
+        zc = sh[k, SH_Z] * L
+        reach = int((rad + dx) / dx) + 1  # nodes either side of the centre that the hat can reach
+        if 2 * reach + 1 > n:
+            reach = (n - 1) // 2
+        ic = int(math.floor(_wrap_pi(ac) / dphi + 0.5))
         for j in range(n_z):
             if mask[j, 0] == END and n_z > 1:
                 continue
-            z = 0.5 * L * zeta[j]
-            dzh = z - sh[k, SH_Z] * L
-            for i in range(n):
-                ds = R * _wrap_pi(i * dphi - ac)
-                r2 = ds * ds + dzh * dzh
-                if r2 < best_d:
-                    best_d = r2
-                    best_i = i
-                    best_j = j
-                if r2 <= rad * rad:
-                    mask[j, i] = SUPPLY
-                    hit = True
-        if not hit:
-            mask[best_j, best_i] = SUPPLY
+            z_j = 0.5 * L * zeta[j]
+            if n_z > 1 and abs(z_j - zc) >= rad + dz:
+                continue
+            for di in range(-reach, reach + 1):
+                i = (ic + di) % n
+                if mask[j, i] != FREE:
+                    continue
+                s_c = R * _wrap_pi(ac - i * dphi)  # hole centre relative to the node, along the surface
+                if abs(s_c) >= rad + dx:
+                    continue
+                if n_z == 1:
+                    w = _hat_cdf(s_c + rad, dx) - _hat_cdf(s_c - rad, dx)  # long bearing: a slot along z
+                else:
+                    w = 0.0
+                    for half in range(2):
+                        lo = z_j - dz if half == 0 else z_j
+                        hi = z_j if half == 0 else z_j + dz
+                        lo = max(lo, zc - rad)
+                        hi = min(hi, zc + rad)
+                        if hi <= lo:
+                            continue
+                        mid = 0.5 * (lo + hi)
+                        hl = 0.5 * (hi - lo)
+                        for q in range(4):
+                            z = mid + hl * _GL_X[q]
+                            a2 = rad * rad - (z - zc) * (z - zc)
+                            a = math.sqrt(a2) if a2 > 0.0 else 0.0
+                            hat_z = (1.0 - abs(z - z_j) / dz) / dz
+                            w += _GL_W[q] * hl * hat_z * (_hat_cdf(s_c + a, dx) - _hat_cdf(s_c - a, dx))
+                SW[j, i] += w
+    for j in range(n_z):
+        for i in range(n):
+            if SW[j, i] >= 1.0 - 1e-12:
+                mask[j, i] = SUPPLY
+                SW[j, i] = 0.0
+            elif mask[j, i] != FREE:
+                SW[j, i] = 0.0
