@@ -337,6 +337,26 @@ class FloatingRingBearing(Bearing):
             result[name] = (K, C)
         return result
 
+    def _direct_films(self, ws):
+        """(name, packed parameters, workspace view) of each direct Reynolds film."""
+        p = self.params
+        for name, (im, io, il, iw, iwl) in (("inner", (P_MODEL_I, P_OFF_I, P_LEN_I, P_WS_I, P_WSLEN_I)),
+                                             ("outer", (P_MODEL_O, P_OFF_O, P_LEN_O, P_WS_O, P_WSLEN_O))):
+            if int(p[im]) == DIRECT:
+                yield (name, p[int(p[io]):int(p[io]) + int(p[il])], ws[int(p[iw]):int(p[iw]) + int(p[iwl])])
+
+    def solver_counters(self, ws, reset=False):
+        """``{film: (solves, sweeps)}`` counted by the direct Reynolds films in the bearing workspace ``ws``
+        (e.g. the bearing's slice of an assembled system's workspaces); ``reset`` zeroes them after reading."""
+        from turbobearing.film.direct_flat import reset_counters, solver_counters
+
+        res = {}
+        for name, prm, fws in self._direct_films(ws):
+            res[name] = solver_counters(prm, fws)
+            if reset:
+                reset_counters(prm, fws)
+        return res
+
     def coefficient_scales(self, kin):
         c = self.spec.inner.clearance
         return c, c * max(abs(kin[4]), 1.0)

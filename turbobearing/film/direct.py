@@ -16,6 +16,8 @@ A_TX/TY    tilt of the inner axis relative to the outer one, d(ex)/dz, d(ey)/dz 
 A_VTX/VTY  tilt rates (rad/s)
 A_ALPHA_*  rotation angles of the inner / outer member (rad): where their grooves, holes and maps are
 A_DT       time step for the transient mass-conserving model (s); 0 = quasi-steady
+A_CALLS    solves so far (counter the kernel increments; for benchmarks)
+A_SWEEPS   solver sweeps so far (counter)
 =========  ==================================================================================
 
 Cavitation per film: ``'reynolds'`` (Swift–Stieber, p >= p_cav) or ``'jfo'`` (mass conserving, fill
@@ -50,8 +52,8 @@ from turbobearing.film.thickness import film_field, z_nodes
 F_MODEL, F_P_CAV, F_TOL, F_MAX_ITER, F_OMEGA_P, F_OMEGA_G, F_H_FLOOR, F_FULL_SHEAR, F_MAP_SURF, F_CONTACT = range(10)
 N_SETTINGS = F_CONTACT + N_CONTACT
 # aux vector ws[-1]
-A_TX, A_TY, A_VTX, A_VTY, A_ALPHA_IN, A_ALPHA_OUT, A_DT, A_MOLD_OK = range(8)
-N_AUX = 8
+A_TX, A_TY, A_VTX, A_VTY, A_ALPHA_IN, A_ALPHA_OUT, A_DT, A_MOLD_OK, A_CALLS, A_SWEEPS = range(10)
+N_AUX = 10
 # workspace tuple positions
 W_P, W_G, W_MOLD, W_H, W_HT, W_HB, W_MASK, W_AE, W_AN, W_CE, W_TA, W_TB, W_ID, W_RR, W_F, W_AUX, W_SW, W_RB = range(18)
 
@@ -194,3 +196,5 @@ def reynolds_film(ex, ey, vex, vey, w_in, w_out, D, L, c, mu, p_s, prm, ws, out)
     out[o.OMEGA_E] = w_in + w_out - 2.0 * psi_dot
     out[o.N_ITER] = iters
     out[o.RESIDUAL] = change
+    aux[A_CALLS] += 1.0
+    aux[A_SWEEPS] += iters

@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from turbobearing.film.direct import N_AUX, A_ALPHA_IN, A_ALPHA_OUT, pack_reynolds, reynolds_film
+from turbobearing.film.direct import A_ALPHA_IN, A_ALPHA_OUT, A_CALLS, A_SWEEPS, N_AUX, pack_reynolds, reynolds_film
 from turbobearing.film.reynolds import rb_scratch_size
 
 H_N, H_M, H_NAG, H_NCG, H_NSH, H_MH, H_NH, H_NFP, H_NROUGH = range(9)
@@ -95,3 +95,21 @@ def set_member_angles_flat(prm, ws, alpha_in, alpha_out):
     k = (_N_FIELDS + 2) * m * n
     ws[k + A_ALPHA_IN] = alpha_in
     ws[k + A_ALPHA_OUT] = alpha_out
+
+
+def _aux_offset(prm):
+    n = int(prm[H_N])
+    m = int(prm[H_M])
+    return (_N_FIELDS + 2) * m * n
+
+
+def solver_counters(prm, ws):
+    """(solves, sweeps) the kernel has counted in this workspace (cumulative; see ``reset_counters``)."""
+    k = _aux_offset(prm)
+    return int(ws[k + A_CALLS]), int(ws[k + A_SWEEPS])
+
+
+def reset_counters(prm, ws):
+    k = _aux_offset(prm)
+    ws[k + A_CALLS] = 0.0
+    ws[k + A_SWEEPS] = 0.0

@@ -271,13 +271,13 @@ def sor(P, G, mask, AE, AN, CE, TA, TB, ID, RR, SW, p_supply, model, omega_p, om
 # ------------------------------------------------------------------------------------------------
 # red-black projected SOR for the Reynolds model in colour-contiguous storage
 _FM = {"nsz", "arcp", "contract", "afn", "reassoc"}  # no nnan/ninf: non-finite inputs stay visible
-N_RB_ARRAYS = 14  # per colour: p, aE, aW, aN, aS, 1/diag (blended), offset (blended) -> 7 x 2 colours
+N_RB_ARRAYS = 14  # p, aE, aW, aN, aS, 1/diag (blended), offset (blended), each for 2 colours
 
 
 @njit(cache=True)
 def rb_scratch_size(n_phi, n_z):
-    """Length of the scratch vector ``sor_red_black`` works in."""
-    return N_RB_ARRAYS * n_z * (n_phi // 2)
+    """Length of the scratch vector ``sor_red_black`` works in (two colours, then the seam column)."""
+    return N_RB_ARRAYS * n_z * (n_phi // 2) + 7 * n_z
 
 
 @njit(cache=True)
@@ -331,16 +331,12 @@ def _rb_row_check(pc, po, aE, aW, aN, aS, idg, q, b, e0, w0, bn, bs, count, omeg
 
 
 @njit(cache=True)
-def _relax_one(pk, snb, idg, q, omega, check, acc):
-    pn = pk + omega * (snb * idg - q - pk)
-    if pn < 0.0:
-        pn = 0.0
-    if check:
-        acc[0] = max(acc[0], abs(pn - pk))
-        if idg > 0.0:
-            acc[1] = max(acc[1], pn)
-            acc[2] = min(acc[2], pn)
-    return pn
+def _track(pk, pn, idg, acc):
+    """Convergence bookkeeping of one node: largest change, range of the free-node pressures."""
+    acc[0] = max(acc[0], abs(pn - pk))
+    if idg > 0.0:
+        acc[1] = max(acc[1], pn)
+        acc[2] = min(acc[2], pn)
 
 
 @njit(cache=True)
@@ -388,6 +384,24 @@ def sor_red_black(P, mask, AE, AN, ID, RR, SW, p_supply, omega, tol, max_iter, R
                     for f in range(1, 7):
                         RB[2 * f * sz + k] = 0.0
                     RB[12 * sz + k] = -P[j, i]
+    # the seam column (n odd) with its coefficients, in the scratch after the two colours
+    base = N_RB_ARRAYS * sz
+    p_seam = RB[base:base + n_z]
+    s_e = RB[base + n_z:base + 2 * n_z]
+    s_w = RB[base + 2 * n_z:base + 3 * n_z]
+    s_n = RB[base + 3 * n_z:base + 4 * n_z]
+    s_s = RB[base + 4 * n_z:base + 5 * n_z]
+    s_idg = RB[base + 5 * n_z:base + 6 * n_z]
+    s_q = RB[base + 6 * n_z:base + 7 * n_z]
+    if odd:
+        for j in range(n_z):
+            p_seam[j] = P[j, n - 1]
+            if 0 < j < n_z - 1:
+                s_e[j] = AE[j, n - 1]
+                s_w[j] = AE[j, n - 2]
+                s_n[j] = AN[j, n - 1]
+                s_s[j] = AN[j - 1, n - 1]
+                s_idg[j], s_q[j] = _node_coefficients(P, mask, ID, RR, SW, psup, j, n - 1)
     acc = np.zeros(3)
     it = 0
     change = 1.0
@@ -424,25 +438,33 @@ def sor_red_black(P, mask, AE, AN, ID, RR, SW, p_supply, omega, tol, max_iter, R
                     _rb_row(pc, po, aE, aW, aN, aS, idg, q, ub, ue, uw, un, us, hw - 1, omega)
                 # the seam node of this row and colour
                 if i0 == 0:
-                    k = b
-                    wrap = P[j, n - 1] if odd else po[b + hw - 1]
-                    snb = aE[k] * po[b] + aW[k] * wrap
+                    k = uint64(b)
+                    wrap = p_seam[j] if odd else po[k + uint64(hw - 1)]
+                    snb = aE[k] * po[k] + aW[k] * wrap
                 else:
-                    k = b + hw - 1
-                    wrap = P[j, n - 1] if odd else po[b]
-                    snb = aE[k] * wrap + aW[k] * po[b + hw - 1]
-                m = k - b
-                snb += aN[k] * po[b + hw + m] + aS[k] * po[b - hw + m]
-                pc[k] = _relax_one(pc[k], snb, idg[k], q[k], omega, check, acc)
+                    k = uint64(b + hw - 1)
+                    wrap = p_seam[j] if odd else po[uint64(b)]
+                    snb = aE[k] * wrap + aW[k] * po[k]
+                snb += aN[k] * po[k + uint64(hw)] + aS[k] * po[k - uint64(hw)]
+                pk = pc[k]
+                pn = pk + omega * (snb * idg[k] - q[k] - pk)
+                pn = 0.0 if pn < 0.0 else pn
+                pc[k] = pn
+                if check:
+                    _track(pk, pn, idg[k], acc)
         if odd:
             # seam column n - 1, sequential along z: west (j, n - 2) is the last node of its colour,
             # east (j, 0) the first of its colour
             for j in range(1, n_z - 1):
                 pw = RB[((n - 2 + j) & 1) * sz + j * hw + hw - 1]
                 pe = RB[(j & 1) * sz + j * hw]
-                snb = AE[j, n - 1] * pe + AE[j, n - 2] * pw + AN[j, n - 1] * P[j + 1, n - 1] + AN[j - 1, n - 1] * P[j - 1, n - 1]
-                idg, q = _node_coefficients(P, mask, ID, RR, SW, psup, j, n - 1)
-                P[j, n - 1] = _relax_one(P[j, n - 1], snb, idg, q, omega, check, acc)
+                snb = s_e[j] * pe + s_w[j] * pw + s_n[j] * p_seam[j + 1] + s_s[j] * p_seam[j - 1]
+                pk = p_seam[j]
+                pn = pk + omega * (snb * s_idg[j] - s_q[j] - pk)
+                pn = 0.0 if pn < 0.0 else pn
+                p_seam[j] = pn
+                if check:
+                    _track(pk, pn, s_idg[j], acc)
         if check:
             dp, pm, pl = acc[0], acc[1], acc[2]
             span = pm - pl if pm - pl > 1e-9 * pm else pm
@@ -458,6 +480,9 @@ def sor_red_black(P, mask, AE, AN, ID, RR, SW, p_supply, omega, tol, max_iter, R
             change_prev = change
             next_check = it + jump
     # scatter back
+    if odd:
+        for j in range(n_z):
+            P[j, n - 1] = p_seam[j]
     for c in range(2):
         for j in range(n_z):
             i0 = (j + c) & 1
