@@ -11,9 +11,10 @@ response kept after the start transient; 360 revolutions at 100 krpm are 0.216 s
 direct solver).
 
 Prints wall time (after a warm-up that compiles everything), steps, rejections, right-hand-side
-evaluations, Jacobians, LU factorisations, time per step; the direct films' solves and SOR sweeps (the
-kernels count them) and the time spent in them, estimated from the cost of one solve and one sweep measured
-on the final state; with fewer than 360 revolutions the 360-revolution wall time extrapolated from the
+evaluations, Jacobians, LU factorisations, time per step; the direct films' calls, memo hits (calls with
+exactly the inputs of the previous one, answered without solving), solves and SOR sweeps (the kernels
+count them) and the time spent in them, estimated from the cost of one solve and one sweep measured on
+the final state; with fewer than 360 revolutions the 360-revolution wall time extrapolated from the
 revolutions after the first; and two physical sanity values (ring speed ratios, the strongest
 sub-synchronous frequency of the compressor nose over the second half of the run).
 """
@@ -33,7 +34,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), ".."))
 
 from turbobearing.bearings.floating_ring import FloatingRingBearing  # noqa: E402
 from turbobearing.film.direct import F_MAX_ITER, F_TOL  # noqa: E402
-from turbobearing.film.direct_flat import N_HDR  # noqa: E402
+from turbobearing.film.direct_flat import H_M, H_N, N_HDR, memo_flag_offset  # noqa: E402
 from turbobearing.model.loader import load_model  # noqa: E402
 from turbobearing.speed_profile import SpeedProfile  # noqa: E402
 from turbobearing.system.assembly import AssembledSystem  # noqa: E402
@@ -43,8 +44,14 @@ from turbobearing.units import RPM  # noqa: E402
 
 
 @njit(cache=True)
-def _rhs_loop(y, S, dy, bout, n):
+def _rhs_loop(y, S, dy, bout, n, p_fields):
+    """n right-hand sides at y, each solving every film from zero pressure (rows of p_fields: offset and
+    length of its pressure field in S[7], offset of its memo flag)."""
+    WS = S[7]
     for _ in range(n):
+        for f in range(p_fields.shape[0]):
+            WS[p_fields[f, 0]:p_fields[f, 0] + p_fields[f, 1]] = 0.0
+            WS[p_fields[f, 2]] = 0.0
         rhs(0.0, y, S, dy, bout)
 
 
@@ -56,36 +63,45 @@ def film_workspaces(system):
 
 
 def counters(system, reset=False):
-    calls = sweeps = 0
+    """(film calls, sweeps, memo hits) summed over all direct films."""
+    calls = sweeps = hits = 0
     for b, ws in film_workspaces(system):
-        for c, s in b.solver_counters(ws, reset=reset).values():
+        for c, s, h in b.solver_counters(ws, reset=reset).values():
             calls += c
             sweeps += s
-    return calls, sweeps
+            hits += h
+    return calls, sweeps, hits
 
 
 def film_offsets(system):
-    """Offsets in S[5] (all packed bearing parameters) of every direct film's settings vector."""
+    """Offsets in S[5] (all packed bearing parameters) of every direct film's settings vector, and
+    (offset, length) in S[7] (all workspaces) of every direct film's pressure field."""
     from turbobearing.bearings import floating_ring as fr
 
-    P, poff = system.S[5], system.S[6]
-    offs = []
+    poff, wsoff = system.S[6], system.S[8]
+    offs, fields = [], []
     for i, b in enumerate(system.bearings):
         if not isinstance(b, FloatingRingBearing):
             continue
         p = b.params
-        for im, io in ((fr.P_MODEL_I, fr.P_OFF_I), (fr.P_MODEL_O, fr.P_OFF_O)):
+        for im, io, iw in ((fr.P_MODEL_I, fr.P_OFF_I, fr.P_WS_I), (fr.P_MODEL_O, fr.P_OFF_O, fr.P_WS_O)):
             if int(p[im]) == fr.DIRECT:
-                offs.append(int(poff[i]) + int(p[io]) + N_HDR)
-    return offs
+                o = int(p[io])
+                offs.append(int(poff[i]) + o + N_HDR)
+                w0 = int(wsoff[i]) + int(p[iw])
+                prm = p[o:]
+                # P is the first field of the flat workspace
+                fields.append((w0, int(prm[H_N]) * int(prm[H_M]), w0 + memo_flag_offset(prm)))
+    return offs, np.array(fields, dtype=np.int64)
 
 
 def solve_costs(system, y, repeats=30):
     """(seconds per solve apart from the sweeps, seconds per sweep), both for one film, from timing the
-    right-hand side at state ``y`` with every film limited to 1 and to 41 sweeps (tolerance 0: they run
-    all of them). The rotor part of the right-hand side (a few µs) is counted with the solves."""
+    right-hand side at state ``y`` with every film started from zero pressure and limited to 1 and to 41
+    sweeps (tolerance 0: they run all of them, checking convergence on the schedule of a real solve).
+    The rotor part of the right-hand side (a few µs) is counted with the solves."""
     P = system.S[5]
-    offs = film_offsets(system)
+    offs, fields = film_offsets(system)
     saved = [(P[o + F_TOL], P[o + F_MAX_ITER]) for o in offs]
     WS = system.S[7]
     ws0 = WS.copy()
@@ -97,11 +113,11 @@ def solve_costs(system, y, repeats=30):
             for o in offs:
                 P[o + F_TOL] = 1e-300
                 P[o + F_MAX_ITER] = n_sweeps
-            _rhs_loop(y, system.S, dy, bout, 2)
+            _rhs_loop(y, system.S, dy, bout, 2, fields)
             best = np.inf
             for _ in range(5):
                 t0 = time.perf_counter()
-                _rhs_loop(y, system.S, dy, bout, repeats)
+                _rhs_loop(y, system.S, dy, bout, repeats, fields)
                 best = min(best, (time.perf_counter() - t0) / repeats)
             res[n_sweeps] = best
     finally:
@@ -169,9 +185,9 @@ def main(argv=None):
     wall = time.perf_counter() - t0
     print(file=sys.stderr)
     st = r.stats
-    calls, sweeps = counters(system)
+    calls, sweeps, hits = counters(system)
     per_solve, per_sweep = solve_costs(system, r.final_state)
-    t_film = calls * per_solve + sweeps * per_sweep
+    t_film = (calls - hits) * per_solve + sweeps * per_sweep
     n = max(st["steps"], 1)
     print(f"tc-ffrb, direct Reynolds films {model.bearings[0].inner.grid[0]}x{model.bearings[0].inner.grid[1]}, "
           f"{a.speed:g} rpm constant ({model.operation.drive} drive), {a.revolutions:g} revolutions = {duration * 1e3:.1f} ms, "
@@ -183,7 +199,8 @@ def main(argv=None):
           f"jacobians {st['jacobians']}  LU {st['lu_factorisations']}")
     print(f"  time per step                 {1e3 * wall / n:8.2f} ms   mean h {st['h_mean_s'] * 1e6:.2f} µs "
           f"(min {st['h_min_s'] * 1e6:.3g}, max {st['h_max_s'] * 1e6:.3g})")
-    print(f"  film solves / sweeps          {calls} / {sweeps}  ({sweeps / max(calls, 1):.1f} sweeps per solve)")
+    print(f"  film calls / memo hits        {calls} / {hits}  (calls with the inputs of the previous one)")
+    print(f"  film solves / sweeps          {calls - hits} / {sweeps}  ({sweeps / max(calls - hits, 1):.1f} sweeps per solve)")
     print(f"  one solve, one sweep          {per_solve * 1e6:8.1f} µs + {per_sweep * 1e6:.2f} µs per sweep "
           f"(measured on the final state)")
     print(f"  time in film solves           {t_film:8.1f} s   ({100 * t_film / wall:.0f} % of the wall time, estimated)")

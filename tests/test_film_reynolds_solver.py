@@ -10,7 +10,7 @@ import pytest
 from turbobearing.bearings.floating_ring import DIRECT_FILM_TOL
 from turbobearing.film import outputs as o
 from turbobearing.film.direct import (
-    F_OMEGA_P, W_AE, W_AN, W_CE, W_G, W_ID, W_MASK, W_P, W_RB, W_RR, W_SW, W_TA, W_TB, pack_reynolds, reynolds_film,
+    F_OMEGA_P, commit, set_time_step, W_AE, W_AN, W_CE, W_G, W_ID, W_MASK, W_P, W_RB, W_RR, W_SW, W_TA, W_TB, pack_reynolds, reynolds_film,
     set_member_angles,
 )
 from turbobearing.film.geometry import CircumferentialGroove, FilmGeometry, Grid, SupplyHole
@@ -110,3 +110,23 @@ def test_forces_at_the_bearing_tolerance_are_smooth_for_finite_differences():
     solve(prm, ws, ex, ey, vx, vy)
     small = (solve(prm, ws, ex + 1e-13, ey, vx, vy)[[o.FX, o.FY]] - base) / 1e-13
     assert np.abs(small - ref).max() < 5e-3 * np.abs(ref).max(), (small, ref)
+
+
+def test_a_repeated_call_is_answered_from_the_memo():
+    """Same inputs as the previous call: the previous outputs, no sweep; any changed input (here the
+    ring angle, or a committed history in the transient model) solves again."""
+    prm, ws = ring_film(Grid(61, 11))
+    ex, ey = 0.4 * C, -0.2 * C
+    first = solve(prm, ws, ex, ey, 0.01, 0.0).copy()
+    again = solve(prm, ws, ex, ey, 0.01, 0.0)
+    assert again[o.N_ITER] == 0 and first[o.N_ITER] > 10
+    same = [k for k in range(o.N_OUT) if k != o.N_ITER]
+    assert np.array_equal(again[same], first[same])
+    set_member_angles(ws, 0.0, 0.01)
+    turned = solve(prm, ws, ex, ey, 0.01, 0.0)
+    assert turned[o.N_ITER] > 0 and turned[o.FY] != first[o.FY]
+    prm, ws = pack_reynolds(FilmGeometry(D=D, L=L, c=C), Grid(61, 11), cavitation="jfo", tol=1e-10, max_iter=100000)
+    set_time_step(ws, 1e-5)
+    solve(prm, ws, ex, ey, 0.01, 0.0)
+    commit(ws)
+    assert solve(prm, ws, ex, ey, 0.01, 0.0)[o.N_ITER] > 0

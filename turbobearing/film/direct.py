@@ -16,9 +16,16 @@ A_TX/TY    tilt of the inner axis relative to the outer one, d(ex)/dz, d(ey)/dz 
 A_VTX/VTY  tilt rates (rad/s)
 A_ALPHA_*  rotation angles of the inner / outer member (rad): where their grooves, holes and maps are
 A_DT       time step for the transient mass-conserving model (s); 0 = quasi-steady
-A_CALLS    solves so far (counter the kernel increments; for benchmarks)
-A_SWEEPS   solver sweeps so far (counter)
+A_CALLS    calls so far, A_SWEEPS solver sweeps so far, A_HITS calls answered from the memo (counters
+           the kernel increments; for benchmarks)
+A_MEMO     1 when the memo below holds the inputs and outputs of the last solve (0 after ``commit``)
 =========  ==================================================================================
+
+Memo: a call with exactly the inputs of the previous one (all arguments and the aux settings above)
+returns that call's outputs without solving (``N_ITER`` = 0).  A finite-difference Jacobian perturbs
+one state at a time, and most of the films of a rotor do not see most of the states (a journal
+position moves one inner film; the rotor's modal coordinates move none): those films are answered from
+the memo, exactly as their unperturbed solution, instead of re-running a converged solver.
 
 Cavitation per film: ``'reynolds'`` (Swift–Stieber, p >= p_cav) or ``'jfo'`` (mass conserving, fill
 ratio).  The JFO model runs quasi-steady in the line-of-centres frame (d g/dt = 0 there: exact for
@@ -46,14 +53,17 @@ from turbobearing.film.reynolds import (
     supply_injection,
 )
 from turbobearing.film.roughness import N_ROUGH, R_SIGMA, pack_roughness
-from turbobearing.film.thickness import film_field, z_nodes
+from turbobearing.film.thickness import circumferential_groove_rows, film_field, z_nodes
 
 # settings vector prm[0]
 F_MODEL, F_P_CAV, F_TOL, F_MAX_ITER, F_OMEGA_P, F_OMEGA_G, F_H_FLOOR, F_FULL_SHEAR, F_MAP_SURF, F_CONTACT = range(10)
 N_SETTINGS = F_CONTACT + N_CONTACT
 # aux vector ws[-1]
-A_TX, A_TY, A_VTX, A_VTY, A_ALPHA_IN, A_ALPHA_OUT, A_DT, A_MOLD_OK, A_CALLS, A_SWEEPS = range(10)
-N_AUX = 10
+A_TX, A_TY, A_VTX, A_VTY, A_ALPHA_IN, A_ALPHA_OUT, A_DT, A_MOLD_OK, A_CALLS, A_SWEEPS, A_HITS, A_MEMO = range(12)
+N_MEMO_KEY = 18  # ex, ey, vex, vey, w_in, w_out, D, L, c, mu, p_s, then aux[A_TX:A_DT + 1]
+A_MEMO_KEY = 12
+A_MEMO_OUT = A_MEMO_KEY + N_MEMO_KEY
+N_AUX = A_MEMO_OUT + o.N_OUT
 # workspace tuple positions
 W_P, W_G, W_MOLD, W_H, W_HT, W_HB, W_MASK, W_AE, W_AN, W_CE, W_TA, W_TB, W_ID, W_RR, W_F, W_AUX, W_SW, W_RB = range(18)
 
@@ -79,8 +89,12 @@ def pack_reynolds(geometry: FilmGeometry, grid: Grid = Grid(), cavitation="reyno
     fp[F_P_CAV] = check_range("p_cav (cavitation pressure)", p_cav, -1.0e5, 0.0, unit=" Pa")
     fp[F_TOL] = check_range("tol", tol, 0.0, 1e-2, lo_inclusive=False)
     fp[F_MAX_ITER] = int(check_range("max_iter", max_iter, 1, 1e7))
+    n, m = grid.n_phi, grid.n_z
+    theta = np.arange(n) * (TWO_PI / n)
+    ag, cg, sh = pack_features(geometry)
     if omega is None:
-        omega = optimal_omega(grid.n_phi, grid.n_z, L / D, long_bearing)
+        rows = circumferential_groove_rows(cg, z_nodes(m)) if m > 1 else ()
+        omega = optimal_omega(n, m, L / D, long_bearing, supply_rows=rows)
         if cavitation == "jfo":
             omega = min(omega, 1.7)  # the full/cavitated switching tolerates less over-relaxation
     fp[F_OMEGA_P] = check_range("omega (SOR factor)", omega, 0.0, 2.0, lo_inclusive=False, hi_inclusive=False)
@@ -92,9 +106,6 @@ def pack_reynolds(geometry: FilmGeometry, grid: Grid = Grid(), cavitation="reyno
     rough = pack_roughness() if roughness is None else np.asarray(roughness, dtype=float)
     if rough.shape != (N_ROUGH,):
         raise ParameterError("roughness must come from roughness.pack_roughness")
-    n, m = grid.n_phi, grid.n_z
-    theta = np.arange(n) * (TWO_PI / n)
-    ag, cg, sh = pack_features(geometry)
     if geometry.thickness_map is not None:
         hmap = np.ascontiguousarray(geometry.thickness_map, dtype=float)
     else:
@@ -138,6 +149,24 @@ def commit(ws):
         for i in range(n):
             M[j, i] = G[j, i] * HB[j, i]
     ws[W_AUX][A_MOLD_OK] = 1.0
+    ws[W_AUX][A_MEMO] = 0.0  # the same inputs now have another history
+
+
+@njit(cache=True)
+def _memo_key(ex, ey, vex, vey, w_in, w_out, D, L, c, mu, p_s, aux, key):
+    key[0] = ex
+    key[1] = ey
+    key[2] = vex
+    key[3] = vey
+    key[4] = w_in
+    key[5] = w_out
+    key[6] = D
+    key[7] = L
+    key[8] = c
+    key[9] = mu
+    key[10] = p_s
+    for k in range(A_DT + 1 - A_TX):
+        key[11 + k] = aux[A_TX + k]
 
 
 @njit(cache=True, nogil=True)
@@ -145,6 +174,21 @@ def reynolds_film(ex, ey, vex, vey, w_in, w_out, D, L, c, mu, p_s, prm, ws, out)
     """Direct finite-difference Reynolds film; see the module docstring."""
     fp, cos_t, sin_t, zeta, ag, cg, sh, hmap, rough = prm
     P, G, MOLD, H, Ht, HB, mask, AE, AN, CE, TA, TB, ID, RR, F, aux, SW, RB = ws
+    aux[A_CALLS] += 1.0
+    key = np.empty(N_MEMO_KEY)
+    _memo_key(ex, ey, vex, vey, w_in, w_out, D, L, c, mu, p_s, aux, key)
+    if aux[A_MEMO] == 1.0:
+        same = True
+        for k in range(N_MEMO_KEY):
+            if key[k] != aux[A_MEMO_KEY + k]:
+                same = False
+                break
+        if same:
+            for k in range(o.N_OUT):
+                out[k] = aux[A_MEMO_OUT + k]
+            out[o.N_ITER] = 0.0
+            aux[A_HITS] += 1.0
+            return
     R = 0.5 * D
     model = int(fp[F_MODEL])
     dt = aux[A_DT]
@@ -196,5 +240,9 @@ def reynolds_film(ex, ey, vex, vey, w_in, w_out, D, L, c, mu, p_s, prm, ws, out)
     out[o.OMEGA_E] = w_in + w_out - 2.0 * psi_dot
     out[o.N_ITER] = iters
     out[o.RESIDUAL] = change
-    aux[A_CALLS] += 1.0
     aux[A_SWEEPS] += iters
+    for k in range(N_MEMO_KEY):
+        aux[A_MEMO_KEY + k] = key[k]
+    for k in range(o.N_OUT):
+        aux[A_MEMO_OUT + k] = out[k]
+    aux[A_MEMO] = 1.0

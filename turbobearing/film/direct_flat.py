@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from turbobearing.film.direct import A_ALPHA_IN, A_ALPHA_OUT, A_CALLS, A_SWEEPS, N_AUX, pack_reynolds, reynolds_film
+from turbobearing.film.direct import A_ALPHA_IN, A_ALPHA_OUT, A_CALLS, A_HITS, A_MEMO, A_SWEEPS, N_AUX, pack_reynolds, reynolds_film
 from turbobearing.film.reynolds import rb_scratch_size
 
 H_N, H_M, H_NAG, H_NCG, H_NSH, H_MH, H_NH, H_NFP, H_NROUGH = range(9)
@@ -104,12 +104,18 @@ def _aux_offset(prm):
 
 
 def solver_counters(prm, ws):
-    """(solves, sweeps) the kernel has counted in this workspace (cumulative; see ``reset_counters``)."""
+    """(calls, sweeps, memo hits) the kernel has counted in this workspace (cumulative; ``reset_counters``)."""
     k = _aux_offset(prm)
-    return int(ws[k + A_CALLS]), int(ws[k + A_SWEEPS])
+    return int(ws[k + A_CALLS]), int(ws[k + A_SWEEPS]), int(ws[k + A_HITS])
 
 
 def reset_counters(prm, ws):
     k = _aux_offset(prm)
     ws[k + A_CALLS] = 0.0
     ws[k + A_SWEEPS] = 0.0
+    ws[k + A_HITS] = 0.0
+
+
+def memo_flag_offset(prm):
+    """Index in the flat workspace of the memo flag (0.0 forces the next call to solve)."""
+    return _aux_offset(prm) + A_MEMO

@@ -52,10 +52,16 @@ from turbobearing.film.thickness import FREE
 MODEL_REYNOLDS, MODEL_JFO = 0, 1
 
 
-def optimal_omega(n_phi, n_z, ld, long_bearing=False):
-    """SOR factor from the Jacobi spectral radius of the uniform-film problem (H = 1).
+def optimal_omega(n_phi, n_z, ld, long_bearing=False, supply_rows=(), cavitating=True):
+    """SOR factor 2 / (1 + sqrt(1 - rho^2)) from the Jacobi spectral radius rho of the uniform-film
+    problem (H = 1) with the film's fixed pressure rows.
 
-    Slowest Jacobi mode: constant in theta (periodic), half sine in Z between the film ends.
+    Slowest Jacobi mode: in Z a half sine over the longest run of free rows between the film ends and
+    the rows held at the supply pressure (``supply_rows``: circumferential grooves split the film);
+    in theta constant (periodic) for a full film, or, for a film that cavitates, a half sine over the
+    converging half of the circumference, where a plain film carries its pressure (measured on the
+    tc-ffrb films: iterations within 10 % of those at the best factor, against 30-100 % more with the
+    full-film factor, which ignores both).
     """
     dphi = 2 * math.pi / n_phi
     a_t = 1.0 / dphi**2
@@ -64,7 +70,16 @@ def optimal_omega(n_phi, n_z, ld, long_bearing=False):
     else:
         dz = 2.0 / (n_z - 1)
         a_z = 1.0 / (ld**2 * dz**2)
-        rho = (2 * a_t + 2 * a_z * math.cos(math.pi * dz / 2)) / (2 * a_t + 2 * a_z)
+        fixed = {0, n_z - 1} | {int(j) for j in supply_rows}
+        run = longest = 0
+        for j in range(n_z):
+            run = 0 if j in fixed else run + 1
+            longest = max(longest, run)
+        if longest == 0:
+            return 1.0  # nothing to solve
+        rho_z = math.cos(math.pi / (longest + 1))
+        rho_t = math.cos(dphi) if cavitating else 1.0  # half sine over pi: phase pi dphi / pi per node
+        rho = (2 * a_t * rho_t + 2 * a_z * rho_z) / (2 * a_t + 2 * a_z)
     return 2.0 / (1.0 + math.sqrt(max(1.0 - rho * rho, 1e-12)))
 
 

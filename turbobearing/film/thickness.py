@@ -162,29 +162,48 @@ def film_field(ex, ey, vex, vey, tx, ty, vtx, vty, c, D, L, alpha_in, alpha_out,
                 Ht[j, i] += rate * (F[k, j, ie] - F[k, j, iw])
     # circumferential grooves: all nodes whose axial cell is at least half inside the groove
     if n_z > 1:
-        dz = 1.0 / (n_z - 1)  # cell height as fraction of L
-        for k in range(cg.shape[0]):
-            z0 = cg[k, CG_Z] - 0.5 * cg[k, CG_W]
-            z1 = cg[k, CG_Z] + 0.5 * cg[k, CG_W]
-            hit = False
-            best = 0
-            best_d = 1e300
-            for j in range(1, n_z - 1):
-                zc = 0.5 * zeta[j]
-                ov = min(zc + 0.5 * dz, z1) - max(zc - 0.5 * dz, z0)
-                if abs(zc - cg[k, CG_Z]) < best_d:
-                    best_d = abs(zc - cg[k, CG_Z])
-                    best = j
-                if ov >= 0.5 * dz - 1e-12:
-                    hit = True
-                    for i in range(n):
-                        mask[j, i] = SUPPLY
-            if not hit:
+        rows = np.zeros(n_z, dtype=np.bool_)
+        _groove_rows(cg, zeta, rows)
+        for j in range(n_z):
+            if rows[j]:
                 for i in range(n):
-                    mask[best, i] = SUPPLY
+                    mask[j, i] = SUPPLY
     # supply holes: footprint seen through each node's hat function (see the module docstring)
     if sh.shape[0] > 0:
         _hole_weights(sh, L, R, alpha_in, alpha_out, zeta, mask, SW)
+
+
+@njit(cache=True)
+def _groove_rows(cg, zeta, rows):
+    """Mark the rows of the circumferential grooves: every row whose axial cell is at least half inside
+    a groove, or the row nearest to a groove narrower than that."""
+    n_z = zeta.size
+    dz = 1.0 / (n_z - 1)  # cell height as fraction of L
+    for k in range(cg.shape[0]):
+        z0 = cg[k, CG_Z] - 0.5 * cg[k, CG_W]
+        z1 = cg[k, CG_Z] + 0.5 * cg[k, CG_W]
+        hit = False
+        best = 0
+        best_d = 1e300
+        for j in range(1, n_z - 1):
+            zc = 0.5 * zeta[j]
+            ov = min(zc + 0.5 * dz, z1) - max(zc - 0.5 * dz, z0)
+            if abs(zc - cg[k, CG_Z]) < best_d:
+                best_d = abs(zc - cg[k, CG_Z])
+                best = j
+            if ov >= 0.5 * dz - 1e-12:
+                hit = True
+                rows[j] = True
+        if not hit:
+            rows[best] = True
+
+
+def circumferential_groove_rows(cg, zeta):
+    """Indices of the rows the circumferential grooves (packed table) hold at the supply pressure."""
+    rows = np.zeros(len(zeta), dtype=np.bool_)
+    if len(zeta) > 1 and len(cg):
+        _groove_rows(np.ascontiguousarray(cg, dtype=float), np.ascontiguousarray(zeta, dtype=float), rows)
+    return tuple(int(j) for j in np.flatnonzero(rows))
 
 
 @njit(cache=True)
