@@ -71,12 +71,63 @@ def test_constant_tone_of_the_turbocharger(tc_limit_cycle):
     assert r["bearings/turbine/inner.eps"][sel].max() < 0.95
 
 
-def test_jeffcott_ring_speed_and_inner_film_whirl():
-    ratios = []
-    whirl = None
+@pytest.fixture(scope="module")
+def jeffcott_runs():
+    """jeffcott-ffrb at three constant speeds, 0.35 s each (its whirls are developed after 0.2 s)."""
+    runs = {}
     for rpm in (30000, 60000, 90000):
         s = system("jeffcott-ffrb", rpm)
-        r = simulate(s, 0.35, rtol=1e-4)
+        runs[rpm] = (s, simulate(s, 0.35, rtol=1e-4))
+    return runs
+
+
+def whirl_frequency(t, x, y, f_max, pad=8):
+    """Frequency (Hz) of the largest forward peak of x + i y in (20 Hz, f_max): Hann window, zero padding,
+    Gaussian (log-parabolic) interpolation between bins."""
+    z = (x - x.mean()) + 1j * (y - y.mean())
+    n = pad * z.size
+    Z = np.abs(np.fft.fft(z * np.hanning(z.size), n))
+    f = np.fft.fftfreq(n, t[1] - t[0])
+    cand = np.flatnonzero((f > 20.0) & (f < f_max))
+    k = cand[np.argmax(Z[cand])]
+    a, b, c = np.log(Z[k - 1:k + 2])
+    return (k + 0.5 * (a - c) / (a - 2 * b + c)) * (f[1] - f[0])
+
+
+def amplitude_at(t, x, y, f):
+    """Amplitude (m) of the forward whirl component at frequency f (Hann-weighted Fourier sum)."""
+    w = np.hanning(t.size)
+    z = (x - x.mean()) + 1j * (y - y.mean())
+    return abs(np.sum(w * z * np.exp(-2j * math.pi * f * t))) / w.sum()
+
+
+def linear_modes(s):
+    """Eigenvalues and eigenvectors of the system linearised at its steady operating point (central
+    differences of the compiled right-hand side)."""
+    from turbobearing.system.rhs import rhs
+
+    y0 = s.initial_state()
+    n = y0.size
+    scale = s.state_scales()
+    bout = np.zeros(s.bout_size)
+    J = np.zeros((n, n))
+    fp, fm = np.zeros(n), np.zeros(n)
+    for j in range(n):
+        d = 1e-4 * scale[j]
+        yp, ym = y0.copy(), y0.copy()
+        yp[j] += d
+        ym[j] -= d
+        rhs(0.0, yp, s.S, fp, bout)
+        rhs(0.0, ym, s.S, fm, bout)
+        J[:, j] = (fp - fm) / (2 * d)
+    lam, V = np.linalg.eig(J)
+    return y0, lam, V
+
+
+def test_jeffcott_ring_speed_and_inner_film_whirl(jeffcott_runs):
+    ratios = []
+    whirl = None
+    for rpm, (s, r) in jeffcott_runs.items():
         sel = r.time > 0.2
         w_ring = r["bearings/left/ring.speed"][sel].mean()
         ratios.append(w_ring / (rpm * RPM))
@@ -89,11 +140,56 @@ def test_jeffcott_ring_speed_and_inner_film_whirl():
     assert f_sub == pytest.approx(inner, rel=0.1)
 
 
+def test_jeffcott_outer_film_whirl_at_half_the_ring_speed(jeffcott_runs):
+    """From ~57 krpm rotor and rings whirl together on the outer films (seed 003's sub1) at half the
+    ring speed.  What identifies it: the ring's orbit at the whirl frequency is large (µm) while the
+    inner film hardly deforms at that frequency (journal - ring < 5 % of the ring's motion); and the
+    linearisation of the same equations at the steady operating point has an unstable in-phase mode
+    there (journal and ring moving together), at 0.85-1.0 of half the ring speed - the only unstable
+    mode at 90 krpm, where the inner-film whirl is stable.  The linear mode sits 6-7 % below 0.5 ω_R
+    (the rotor's mass pulls it down while the film is weak, near the centre); in the limit cycle the
+    outer film runs at ε ≈ 0.3-0.55, its forces stiffen as (1 - ε²)⁻², and the whirl locks onto the
+    mean velocity of the oil, half the ring speed: measured within 0.5 %, asserted within 3 % (the ring
+    speed itself varies by ~1 % over the whirl)."""
+    for rpm in (60000, 90000):
+        s, r = jeffcott_runs[rpm]
+        sel = r.time > 0.2
+        t = r.time[sel]
+        rx, ry = r["bearings/left/ring.x"][sel], r["bearings/left/ring.y"][sel]
+        jx, jy = r["bearings/left/journal.x"][sel], r["bearings/left/journal.y"][sel]
+        f_shaft = rpm / 60
+        f1 = whirl_frequency(t, rx, ry, 0.95 * f_shaft)
+        half_ring = 0.5 * r["bearings/left/ring.speed"][sel].mean() / (2 * math.pi)
+        ring_amp = amplitude_at(t, rx, ry, f1)
+        inner_amp = amplitude_at(t, jx - rx, jy - ry, f1)
+        assert ring_amp > 2e-6 and inner_amp < 0.05 * ring_amp, (rpm, ring_amp, inner_amp)
+        # the same whirl dominates the disc's sub-synchronous motion
+        assert whirl_frequency(t, r["outputs/disc/x"][sel], r["outputs/disc/y"][sel], 0.95 * f_shaft) == pytest.approx(f1, rel=1e-3)
+        assert f1 == pytest.approx(half_ring, rel=0.03), (rpm, f1, half_ring)
+        # independent reference: the linearised in-phase mode at the steady operating point
+        y0, lam, V = linear_modes(s)
+        ring = s.state_slice(0).start
+        ix, iy = s.rotor.dof(0, "x"), s.rotor.dof(0, "y")
+        half_ring0 = 0.5 * y0[ring + 4] / (2 * math.pi)
+        in_phase, others = [], []
+        for l, v in zip(lam, V.T):
+            if l.imag <= 0:
+                continue
+            vr, vj = v[[ring, ring + 1]], v[[ix, iy]]
+            together = np.linalg.norm(vj - vr) < 0.3 * np.linalg.norm(vr)
+            (in_phase if together and 0.5 < l.imag / (2 * math.pi) / half_ring0 < 1.5 else others).append(l)
+        mode = max(in_phase, key=lambda l: l.real)
+        assert mode.real > 0 and 0.85 < mode.imag / (2 * math.pi) / half_ring0 < 1.0, (rpm, mode, half_ring0)
+        if rpm == 90000:
+            assert max(l.real for l in others) < 0, others
+
+
 def test_tolerance_convergence_of_orbit_and_ring_speed():
-    """Halving the error (rtol/10) changes the peak-to-peak orbit and the ring speed by < 1 %."""
+    """Halving the error (rtol/10) changes the peak-to-peak orbit and the ring speed by < 1 % (on the
+    outer-film whirl's limit cycle)."""
     out = []
     for rtol in (1e-4, 1e-5):
-        s = system("jeffcott-ffrb", 30000)
+        s = system("jeffcott-ffrb", 90000)
         r = simulate(s, 0.3, rtol=rtol)
         sel = r.time > 0.2
         x, y = r["outputs/disc/x"][sel], r["outputs/disc/y"][sel]

@@ -50,6 +50,7 @@ from turbobearing.film.roughness import mean_gap, phi_s, phi_x, phi_z
 from turbobearing.film.thickness import FREE
 
 MODEL_REYNOLDS, MODEL_JFO = 0, 1
+_FM = {"nsz", "arcp", "contract", "afn", "reassoc"}  # fast-math flags of the SIMD loops; no nnan/ninf: non-finite inputs stay visible
 
 
 def optimal_omega(n_phi, n_z, ld, long_bearing=False, supply_rows=(), cavitating=True):
@@ -95,6 +96,11 @@ def coefficients(H, Ht, dl2, om_m, om_d, dt, mold, model, transient, h_floor, ro
     idphi2 = 1.0 / (dphi * dphi)
     idz2 = 0.0 if n_z == 1 else 1.0 / (2.0 / (n_z - 1)) ** 2
     is_rough = s_hat > 0.0
+    if not is_rough and not (model == MODEL_JFO and transient):
+        _coefficients_smooth(H.reshape(-1), Ht.reshape(-1), n_z, n, dl2, om_m, h_floor, idphi2, idz2, dphi,
+                             AE.reshape(-1), AN.reshape(-1), CE.reshape(-1), TA.reshape(-1), TB.reshape(-1),
+                             HB.reshape(-1), ID.reshape(-1), RR.reshape(-1))
+        return
     for j in range(n_z):
         for i in range(n):
             h = max(H[j, i], h_floor)
@@ -134,6 +140,52 @@ def coefficients(H, Ht, dl2, om_m, om_d, dt, mold, model, transient, h_floor, ro
                 asum += AN[j, i] + (AN[j - 1, i] if j > 0 else 0.0)
             ID[j, i] = 1.0 / asum if asum > 0.0 else 0.0
             RR[j, i] = CE[j, i] - CE[j, iw] + TA[j, i] + TB[j, i]
+
+
+@njit(cache=True, fastmath=_FM)
+def _coefficients_smooth(H, Ht, n_z, n, dl2, om_m, h_floor, idphi2, idz2, dphi, AE, AN, CE, TA, TB, HB, ID, RR):
+    """``coefficients`` for smooth surfaces and the quasi-steady models on flat arrays: the same values,
+    in unit-stride loops (unsigned offsets, the seam node of each row apart) that compile to SIMD code."""
+    nn = uint64(n)
+    kc = 6.0 * om_m / dphi  # 12 om_m (HB_i + HB_e) / 2 / dphi
+    for j in range(n_z):
+        b = uint64(j) * nn
+        for ii in range(n):
+            k = b + uint64(ii)
+            h = H[k]
+            h = h_floor if h < h_floor else h
+            HB[k] = h
+            TA[k] = 12.0 * Ht[k]
+            TB[k] = 0.0
+        for ii in range(n - 1):
+            k = b + uint64(ii)
+            he = 0.5 * (HB[k] + HB[k + uint64(1)])
+            AE[k] = he * he * he * idphi2
+            CE[k] = kc * (HB[k] + HB[k + uint64(1)])
+        k = b + nn - uint64(1)
+        he = 0.5 * (HB[k] + HB[b])
+        AE[k] = he * he * he * idphi2
+        CE[k] = kc * (HB[k] + HB[b])
+    for j in range(n_z):
+        b = uint64(j) * nn
+        if j < n_z - 1:
+            for ii in range(n):
+                k = b + uint64(ii)
+                hn = 0.5 * (HB[k] + HB[k + nn])
+                AN[k] = dl2 * hn * hn * hn * idz2
+        else:
+            for ii in range(n):
+                AN[b + uint64(ii)] = 0.0
+    for j in range(n_z):
+        b = uint64(j) * nn
+        for ii in range(n):
+            k = b + uint64(ii)
+            kw = k - uint64(1) if ii > 0 else b + nn - uint64(1)
+            asum = AE[k] + AE[kw]
+            if n_z > 1:
+                asum += AN[k] + (AN[k - nn] if j > 0 else 0.0)
+            ID[k] = 1.0 / asum if asum > 0.0 else 0.0
+            RR[k] = CE[k] - CE[kw] + TA[k] + TB[k]
 
 
 @njit(cache=True)
@@ -285,7 +337,6 @@ def sor(P, G, mask, AE, AN, CE, TA, TB, ID, RR, SW, p_supply, model, omega_p, om
 
 # ------------------------------------------------------------------------------------------------
 # red-black projected SOR for the Reynolds model in colour-contiguous storage
-_FM = {"nsz", "arcp", "contract", "afn", "reassoc"}  # no nnan/ninf: non-finite inputs stay visible
 N_RB_ARRAYS = 14  # p, aE, aW, aN, aS, 1/diag (blended), offset (blended), each for 2 colours
 
 

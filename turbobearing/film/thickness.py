@@ -102,10 +102,16 @@ def film_field(ex, ey, vex, vey, tx, ty, vtx, vty, c, D, L, alpha_in, alpha_out,
         if n_z > 1 and (j == 0 or j == n_z - 1):
             for i in range(n):
                 mask[j, i] = END
-    for k in range(2):
-        for j in range(n_z):
-            for i in range(n):
-                F[k, j, i] = 0.0
+    # recesses that change the gap (maps, grooves that are not supply grooves); none: no feature field
+    any_feature = has_map
+    for k in range(ag.shape[0]):
+        if ag[k, AG_FED] == 0.0:
+            any_feature = True
+    if any_feature:
+        for k in range(2):
+            for j in range(n_z):
+                for i in range(n):
+                    F[k, j, i] = 0.0
     # additive map, rotated with its member (linear periodic interpolation)
     if has_map:
         alpha = alpha_in if map_surf == 0 else alpha_out
@@ -152,7 +158,7 @@ def film_field(ex, ey, vex, vey, tx, ty, vtx, vty, c, D, L, alpha_in, alpha_out,
                 if mask[j, best] != END and (n_z == 1 or ag[k, AG_Z0] - 1e-12 <= z <= ag[k, AG_Z1] + 1e-12):
                     mask[j, best] = SUPPLY
     # features move with their members: dF/dt|frame = (omega_f - w_k) dF/dtheta (central difference)
-    for k in range(2):
+    for k in range(2 if any_feature else 0):
         rate = (omega_f - (w_in if k == 0 else w_out)) / (2.0 * dphi * c)
         for j in range(n_z):
             for i in range(n):
