@@ -27,6 +27,8 @@ The weight is the hole's footprint seen through the node's bilinear hat function
 area over the cell area).  It is a C1 function of the hole's angle, so a hole turning with the ring
 changes the film continuously; a footprint test of the node centres would switch nodes on and off
 and make the film force jump hundreds of thousands of times per second at turbocharger ring speeds.
+Supply (``fed``) axial grooves still take whole nodes (those at least half inside the arc): on a turning
+member they switch nodes like the old holes did (the built-in models have none).
 """
 
 import math
