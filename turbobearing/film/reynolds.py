@@ -27,23 +27,42 @@ Cavitation models
 
 The convergence criterion is the largest change of P in a sweep relative to the range of P in the
 film, and the largest change of g; both must fall below ``tol``.  Iterations and that final change are reported.
+
+Partly covered supply-hole nodes (weight 0 < w < 1, see ``thickness``) solve the blend
+(1 - w) (flow balance) + w sum(a) (P_s - P) = 0 in both models.
+
+Solvers
+* ``sor_red_black`` (Reynolds model, finite films): red-black projected SOR on a copy of the field in
+  colour-contiguous storage, every colour of a row one unit-stride stream that the compiler turns into
+  SIMD code (about 1 ns per node and sweep on AVX2/AVX-512, against 5 ns for the natural layout).  With
+  an odd number of circumferential nodes the last column (the periodic seam, where the two colours
+  would meet) is a third colour, relaxed after the other two.  The same iteration as the red-black
+  ordering of ``sor``, so the same rate.
+* ``sor`` (both models, also the long bearing): the general sweep in natural storage.
 """
 
 import math
 
 import numpy as np
-from numba import njit
+from numba import njit, uint64
 
 from turbobearing.film.roughness import mean_gap, phi_s, phi_x, phi_z
 from turbobearing.film.thickness import FREE
 
 MODEL_REYNOLDS, MODEL_JFO = 0, 1
+_FM = {"nsz", "arcp", "contract", "afn", "reassoc"}  # fast-math flags of the SIMD loops; no nnan/ninf: non-finite inputs stay visible
 
 
-def optimal_omega(n_phi, n_z, ld, long_bearing=False):
-    """SOR factor from the Jacobi spectral radius of the uniform-film problem (H = 1).
+def optimal_omega(n_phi, n_z, ld, long_bearing=False, supply_rows=(), cavitating=True):
+    """SOR factor 2 / (1 + sqrt(1 - rho^2)) from the Jacobi spectral radius rho of the uniform-film
+    problem (H = 1) with the film's fixed pressure rows.
 
-    Slowest Jacobi mode: constant in theta (periodic), half sine in Z between the film ends.
+    Slowest Jacobi mode: in Z a half sine over the longest run of free rows between the film ends and
+    the rows held at the supply pressure (``supply_rows``: circumferential grooves split the film);
+    in theta constant (periodic) for a full film, or, for a film that cavitates, a half sine over the
+    converging half of the circumference, where a plain film carries its pressure (measured on the
+    tc-ffrb films: iterations within 10 % of those at the best factor, against 30-100 % more with the
+    full-film factor, which ignores both).
     """
     dphi = 2 * math.pi / n_phi
     a_t = 1.0 / dphi**2
@@ -52,7 +71,16 @@ def optimal_omega(n_phi, n_z, ld, long_bearing=False):
     else:
         dz = 2.0 / (n_z - 1)
         a_z = 1.0 / (ld**2 * dz**2)
-        rho = (2 * a_t + 2 * a_z * math.cos(math.pi * dz / 2)) / (2 * a_t + 2 * a_z)
+        fixed = {0, n_z - 1} | {int(j) for j in supply_rows}
+        run = longest = 0
+        for j in range(n_z):
+            run = 0 if j in fixed else run + 1
+            longest = max(longest, run)
+        if longest == 0:
+            return 1.0  # nothing to solve
+        rho_z = math.cos(math.pi / (longest + 1))
+        rho_t = math.cos(dphi) if cavitating else 1.0  # half sine over pi: phase pi dphi / pi per node
+        rho = (2 * a_t * rho_t + 2 * a_z * rho_z) / (2 * a_t + 2 * a_z)
     return 2.0 / (1.0 + math.sqrt(max(1.0 - rho * rho, 1e-12)))
 
 
@@ -68,6 +96,11 @@ def coefficients(H, Ht, dl2, om_m, om_d, dt, mold, model, transient, h_floor, ro
     idphi2 = 1.0 / (dphi * dphi)
     idz2 = 0.0 if n_z == 1 else 1.0 / (2.0 / (n_z - 1)) ** 2
     is_rough = s_hat > 0.0
+    if not is_rough and not (model == MODEL_JFO and transient):
+        _coefficients_smooth(H.reshape(-1), Ht.reshape(-1), n_z, n, dl2, om_m, h_floor, idphi2, idz2, dphi,
+                             AE.reshape(-1), AN.reshape(-1), CE.reshape(-1), TA.reshape(-1), TB.reshape(-1),
+                             HB.reshape(-1), ID.reshape(-1), RR.reshape(-1))
+        return
     for j in range(n_z):
         for i in range(n):
             h = max(H[j, i], h_floor)
@@ -109,10 +142,58 @@ def coefficients(H, Ht, dl2, om_m, om_d, dt, mold, model, transient, h_floor, ro
             RR[j, i] = CE[j, i] - CE[j, iw] + TA[j, i] + TB[j, i]
 
 
+@njit(cache=True, fastmath=_FM)
+def _coefficients_smooth(H, Ht, n_z, n, dl2, om_m, h_floor, idphi2, idz2, dphi, AE, AN, CE, TA, TB, HB, ID, RR):
+    """``coefficients`` for smooth surfaces and the quasi-steady models on flat arrays: the same values,
+    in unit-stride loops (unsigned offsets, the seam node of each row apart) that compile to SIMD code."""
+    nn = uint64(n)
+    kc = 6.0 * om_m / dphi  # 12 om_m (HB_i + HB_e) / 2 / dphi
+    for j in range(n_z):
+        b = uint64(j) * nn
+        for ii in range(n):
+            k = b + uint64(ii)
+            h = H[k]
+            h = h_floor if h < h_floor else h
+            HB[k] = h
+            TA[k] = 12.0 * Ht[k]
+            TB[k] = 0.0
+        for ii in range(n - 1):
+            k = b + uint64(ii)
+            he = 0.5 * (HB[k] + HB[k + uint64(1)])
+            AE[k] = he * he * he * idphi2
+            CE[k] = kc * (HB[k] + HB[k + uint64(1)])
+        k = b + nn - uint64(1)
+        he = 0.5 * (HB[k] + HB[b])
+        AE[k] = he * he * he * idphi2
+        CE[k] = kc * (HB[k] + HB[b])
+    for j in range(n_z):
+        b = uint64(j) * nn
+        if j < n_z - 1:
+            for ii in range(n):
+                k = b + uint64(ii)
+                hn = 0.5 * (HB[k] + HB[k + nn])
+                AN[k] = dl2 * hn * hn * hn * idz2
+        else:
+            for ii in range(n):
+                AN[b + uint64(ii)] = 0.0
+    for j in range(n_z):
+        b = uint64(j) * nn
+        for ii in range(n):
+            k = b + uint64(ii)
+            kw = k - uint64(1) if ii > 0 else b + nn - uint64(1)
+            asum = AE[k] + AE[kw]
+            if n_z > 1:
+                asum += AN[k] + (AN[k - nn] if j > 0 else 0.0)
+            ID[k] = 1.0 / asum if asum > 0.0 else 0.0
+            RR[k] = CE[k] - CE[kw] + TA[k] + TB[k]
+
+
 @njit(cache=True)
 def set_boundaries(P, G, mask, p_end, p_supply):
-    """Dirichlet values: film ends at ambient, supply features at p_s (both relative to p_cav)."""
+    """Dirichlet values: film ends at ambient, supply features at p_s (both relative to p_cav; a supply
+    below the cavitation pressure is held at it: the liquid cannot be below that pressure)."""
     n_z, n = P.shape
+    p_supply = max(p_supply, 0.0)
     for j in range(n_z):
         for i in range(n):
             m = mask[j, i]
@@ -124,7 +205,7 @@ def set_boundaries(P, G, mask, p_end, p_supply):
 
 
 @njit(cache=True)
-def sor(P, G, mask, AE, AN, CE, TA, TB, ID, RR, model, omega_p, omega_g, tol, max_iter):
+def sor(P, G, mask, AE, AN, CE, TA, TB, ID, RR, SW, p_supply, model, omega_p, omega_g, tol, max_iter):
     """Gauss–Seidel SOR sweeps until converged; returns (iterations, final relative change).
 
     Works on flat views (linear index k = j n + i, neighbours k +- 1 and k +- n); the film-end rows
@@ -141,6 +222,8 @@ def sor(P, G, mask, AE, AN, CE, TA, TB, ID, RR, model, omega_p, omega_g, tol, ma
     tb = TB.reshape(-1)
     idg = ID.reshape(-1)
     rr = RR.reshape(-1)
+    sw = SW.reshape(-1)
+    psup = max(p_supply, 0.0)
     two_d = n_z > 1
     j0 = 1 if two_d else 0
     j1 = n_z - 1 if two_d else 1
@@ -184,8 +267,12 @@ def sor(P, G, mask, AE, AN, CE, TA, TB, ID, RR, model, omega_p, omega_g, tol, ma
                 if two_d:
                     snb += an[k] * p[k + n] + an[k - n] * p[k - n]
                 pk = p[k]
+                wk = sw[k]
                 if not jfo:
-                    pn = pk + omega_p * ((snb - rr[k]) * idg[k] - pk)
+                    pg = (snb - rr[k]) * idg[k]
+                    if wk > 0.0:
+                        pg = (1.0 - wk) * pg + wk * psup
+                    pn = pk + omega_p * (pg - pk)
                     if pn < 0.0:
                         pn = 0.0
                     d = abs(pn - pk)
@@ -204,7 +291,10 @@ def sor(P, G, mask, AE, AN, CE, TA, TB, ID, RR, model, omega_p, omega_g, tol, ma
                 fw_const = cw * g[kw] if cw > 0.0 else 0.0
                 alpha = (ce if ce > 0.0 else 0.0) - (cw if cw < 0.0 else 0.0) + ta[k]
                 beta = fe_const - fw_const + tb[k]
-                pn = pk + omega_p * ((snb - alpha - beta) * idg[k] - pk)  # full-film trial, g_k = 1
+                pg = (snb - alpha - beta) * idg[k]  # full-film trial, g_k = 1
+                if wk > 0.0:
+                    pg = (1.0 - wk) * pg + wk * psup
+                pn = pk + omega_p * (pg - pk)
                 if pn > 0.0:
                     d = abs(pn - pk)
                     if d > dp:
@@ -223,7 +313,8 @@ def sor(P, G, mask, AE, AN, CE, TA, TB, ID, RR, model, omega_p, omega_g, tol, ma
                         dp = pk
                     p[k] = 0.0
                     pl = 0.0
-                    gn = (snb - beta) / alpha if alpha > 0.0 else 1.0
+                    src = wk / ((1.0 - wk) * idg[k]) * psup if (wk > 0.0 and idg[k] > 0.0) else 0.0
+                    gn = (snb - beta + src) / alpha if alpha > 0.0 else 1.0
                     gn = g[k] + omega_g * (gn - g[k])
                     if gn > 1.0:
                         gn = 1.0
@@ -242,6 +333,262 @@ def sor(P, G, mask, AE, AN, CE, TA, TB, ID, RR, model, omega_p, omega_g, tol, ma
         if change <= tol:
             break
     return it, change
+
+
+# ------------------------------------------------------------------------------------------------
+# red-black projected SOR for the Reynolds model in colour-contiguous storage
+N_RB_ARRAYS = 14  # p, aE, aW, aN, aS, 1/diag (blended), offset (blended), each for 2 colours
+
+
+@njit(cache=True)
+def rb_scratch_size(n_phi, n_z):
+    """Length of the scratch vector ``sor_red_black`` works in (two colours, then the seam column)."""
+    return N_RB_ARRAYS * n_z * (n_phi // 2) + 7 * n_z
+
+
+@njit(cache=True)
+def _node_coefficients(P, mask, ID, RR, SW, psup, j, i):
+    """(1/diag, offset) of node (j, i): the update is P <- P + omega (snb / diag - offset - P), with the
+    supply blend folded in; a Dirichlet node gets (0, -P) and stays where it is."""
+    if mask[j, i] != 0:
+        return 0.0, -P[j, i]
+    w = SW[j, i]
+    idg = (1.0 - w) * ID[j, i]
+    return idg, idg * RR[j, i] - w * psup
+
+
+@njit(cache=True, fastmath=_FM)
+def _rb_row(pc, po, aE, aW, aN, aS, idg, q, b, e0, w0, bn, bs, count, omega):
+    """Relax ``count`` nodes of one colour in one row; unsigned offsets so that the compiler sees unit
+    strides (signed indices carry numba's negative-index wraparound, which defeats vectorisation)."""
+    for m in range(count):
+        um = uint64(m)
+        k = b + um
+        snb = aE[k] * po[e0 + um] + aW[k] * po[w0 + um] + aN[k] * po[bn + um] + aS[k] * po[bs + um]
+        pk = pc[k]
+        pn = pk + omega * (snb * idg[k] - q[k] - pk)
+        pc[k] = 0.0 if pn < 0.0 else pn  # NaN stays NaN
+
+
+@njit(cache=True, fastmath=_FM)
+def _rb_row_check(pc, po, aE, aW, aN, aS, idg, q, b, e0, w0, bn, bs, count, omega, acc):
+    """``_rb_row`` that also gathers the largest change and the range of the free-node pressures."""
+    dp = acc[0]
+    pm = acc[1]
+    pl = acc[2]
+    for m in range(count):
+        um = uint64(m)
+        k = b + um
+        snb = aE[k] * po[e0 + um] + aW[k] * po[w0 + um] + aN[k] * po[bn + um] + aS[k] * po[bs + um]
+        pk = pc[k]
+        pn = pk + omega * (snb * idg[k] - q[k] - pk)
+        pn = 0.0 if pn < 0.0 else pn
+        pc[k] = pn
+        d = abs(pn - pk)
+        dp = d if d > dp else dp
+        free = idg[k] > 0.0
+        v = pn if free else 0.0
+        pm = v if v > pm else pm
+        v = pn if free else 1e300
+        pl = v if v < pl else pl
+    acc[0] = dp
+    acc[1] = pm
+    acc[2] = pl
+
+
+@njit(cache=True)
+def _track(pk, pn, idg, acc):
+    """Convergence bookkeeping of one node: largest change, range of the free-node pressures."""
+    acc[0] = max(acc[0], abs(pn - pk))
+    if idg > 0.0:
+        acc[1] = max(acc[1], pn)
+        acc[2] = min(acc[2], pn)
+
+
+@njit(cache=True)
+def sor_red_black(P, mask, AE, AN, ID, RR, SW, p_supply, omega, tol, max_iter, RB):
+    """Projected red-black SOR of the Reynolds model (n_z >= 3); returns (iterations, final change).
+
+    Same equations, boundary handling and convergence measure as ``sor`` for the Reynolds model.  The
+    measure (two reductions over the film) costs three times a plain sweep, which the compiler turns
+    into SIMD code only without them, so it is not taken every sweep: from the change at the last two
+    checks the geometric rate of the iteration predicts how many sweeps are still needed, and the next
+    check comes after that many (at least 2, at most 24; the first after one sweep, then after 4 more).  The result is the same
+    deterministic function of the inputs and the warm start; it may do a few sweeps more than needed,
+    never fewer.  ``RB``: scratch of ``rb_scratch_size``.
+
+    Colour c of row j holds the nodes i = i0 + 2 m (i0 = (j + c) mod 2, m < hw = n // 2) in
+    RB[c sz + j hw + m]; their east/west neighbours are m + i0 and m + i0 - 1 of the other colour in
+    the same row, north/south neighbours m of the other colour in the rows above and below.  One node
+    per row and colour wraps around the periodic seam: with n odd it meets the seam column n - 1 (a
+    third colour, relaxed in natural storage after the other two), with n even the other colour's
+    first or last node.
+    """
+    n_z, n = P.shape
+    hw = n // 2
+    odd = n % 2 == 1
+    sz = n_z * hw
+    psup = max(p_supply, 0.0)
+    # gather: pressures and per-node coefficients into colour-contiguous storage
+    for c in range(2):
+        for j in range(n_z):
+            i0 = (j + c) & 1
+            for m in range(hw):
+                i = i0 + 2 * m
+                k = c * sz + j * hw + m
+                RB[k] = P[j, i]
+                if 0 < j < n_z - 1:
+                    iw = i - 1 if i > 0 else n - 1
+                    idg, q = _node_coefficients(P, mask, ID, RR, SW, psup, j, i)
+                    RB[2 * sz + k] = AE[j, i]
+                    RB[4 * sz + k] = AE[j, iw]
+                    RB[6 * sz + k] = AN[j, i]
+                    RB[8 * sz + k] = AN[j - 1, i]
+                    RB[10 * sz + k] = idg
+                    RB[12 * sz + k] = q
+                else:
+                    for f in range(1, 7):
+                        RB[2 * f * sz + k] = 0.0
+                    RB[12 * sz + k] = -P[j, i]
+    # the seam column (n odd) with its coefficients, in the scratch after the two colours
+    base = N_RB_ARRAYS * sz
+    p_seam = RB[base:base + n_z]
+    s_e = RB[base + n_z:base + 2 * n_z]
+    s_w = RB[base + 2 * n_z:base + 3 * n_z]
+    s_n = RB[base + 3 * n_z:base + 4 * n_z]
+    s_s = RB[base + 4 * n_z:base + 5 * n_z]
+    s_idg = RB[base + 5 * n_z:base + 6 * n_z]
+    s_q = RB[base + 6 * n_z:base + 7 * n_z]
+    if odd:
+        for j in range(n_z):
+            p_seam[j] = P[j, n - 1]
+            if 0 < j < n_z - 1:
+                s_e[j] = AE[j, n - 1]
+                s_w[j] = AE[j, n - 2]
+                s_n[j] = AN[j, n - 1]
+                s_s[j] = AN[j - 1, n - 1]
+                s_idg[j], s_q[j] = _node_coefficients(P, mask, ID, RR, SW, psup, j, n - 1)
+    acc = np.zeros(3)
+    it = 0
+    change = 1.0
+    next_check = 1  # a warm start that already solves the problem costs one sweep
+    it_prev = 0
+    change_prev = 0.0
+    for it in range(1, max_iter + 1):
+        check = it >= next_check or it == max_iter
+        acc[0] = 0.0
+        acc[1] = 0.0
+        acc[2] = 1e300
+        for c in range(2):
+            pc = RB[c * sz:(c + 1) * sz]
+            po = RB[(1 - c) * sz:(2 - c) * sz]
+            aE = RB[(2 + c) * sz:(3 + c) * sz]
+            aW = RB[(4 + c) * sz:(5 + c) * sz]
+            aN = RB[(6 + c) * sz:(7 + c) * sz]
+            aS = RB[(8 + c) * sz:(9 + c) * sz]
+            idg = RB[(10 + c) * sz:(11 + c) * sz]
+            q = RB[(12 + c) * sz:(13 + c) * sz]
+            for j in range(1, n_z - 1):
+                i0 = (j + c) & 1
+                b = j * hw
+                # the unit-stride run: all nodes but the one at the seam
+                m0 = 1 if i0 == 0 else 0
+                ub = uint64(b + m0)
+                ue = uint64(b + m0 + i0)
+                uw = uint64(b + m0 + i0 - 1)
+                un = uint64(b + hw + m0)
+                us = uint64(b - hw + m0)
+                if check:
+                    _rb_row_check(pc, po, aE, aW, aN, aS, idg, q, ub, ue, uw, un, us, hw - 1, omega, acc)
+                else:
+                    _rb_row(pc, po, aE, aW, aN, aS, idg, q, ub, ue, uw, un, us, hw - 1, omega)
+                # the seam node of this row and colour
+                if i0 == 0:
+                    k = uint64(b)
+                    wrap = p_seam[j] if odd else po[k + uint64(hw - 1)]
+                    snb = aE[k] * po[k] + aW[k] * wrap
+                else:
+                    k = uint64(b + hw - 1)
+                    wrap = p_seam[j] if odd else po[uint64(b)]
+                    snb = aE[k] * wrap + aW[k] * po[k]
+                snb += aN[k] * po[k + uint64(hw)] + aS[k] * po[k - uint64(hw)]
+                pk = pc[k]
+                pn = pk + omega * (snb * idg[k] - q[k] - pk)
+                pn = 0.0 if pn < 0.0 else pn
+                pc[k] = pn
+                if check:
+                    _track(pk, pn, idg[k], acc)
+        if odd:
+            # seam column n - 1, sequential along z: west (j, n - 2) is the last node of its colour,
+            # east (j, 0) the first of its colour
+            for j in range(1, n_z - 1):
+                pw = RB[((n - 2 + j) & 1) * sz + j * hw + hw - 1]
+                pe = RB[(j & 1) * sz + j * hw]
+                snb = s_e[j] * pe + s_w[j] * pw + s_n[j] * p_seam[j + 1] + s_s[j] * p_seam[j - 1]
+                pk = p_seam[j]
+                pn = pk + omega * (snb * s_idg[j] - s_q[j] - pk)
+                pn = 0.0 if pn < 0.0 else pn
+                p_seam[j] = pn
+                if check:
+                    _track(pk, pn, s_idg[j], acc)
+        if check:
+            dp, pm, pl = acc[0], acc[1], acc[2]
+            span = pm - pl if pm - pl > 1e-9 * pm else pm
+            change = dp / span if span > 0.0 else (0.0 if dp == 0.0 else 1.0)
+            if change <= tol:
+                break
+            jump = 4
+            if it_prev > 0 and 0.0 < change < change_prev:
+                rate = math.log(change / change_prev) / (it - it_prev)  # < 0
+                need = math.log(tol / change) / rate
+                jump = 24 if need > 24.0 else (2 if need < 2.0 else int(math.ceil(need)))
+            it_prev = it
+            change_prev = change
+            next_check = it + jump
+    # scatter back
+    if odd:
+        for j in range(n_z):
+            P[j, n - 1] = p_seam[j]
+    for c in range(2):
+        for j in range(n_z):
+            i0 = (j + c) & 1
+            for m in range(hw):
+                P[j, i0 + 2 * m] = RB[c * sz + j * hw + m]
+    return it, change
+
+
+@njit(cache=True)
+def supply_injection(P, G, mask, AE, AN, CE, TA, TB, RR, SW, model):
+    """Sum over the partly covered supply nodes of what they inject, -(node flow balance), in the
+    solver's units (times c R dphi/12 and the row width it is m^3/s).  Reynolds model: the balance of
+    the solved equation (full film; a node held at the cavitation pressure injects nothing); JFO: the
+    upwinded balance with the fill ratio, so the mass balance of the film stays exact."""
+    n_z, n = P.shape
+    two_d = n_z > 1
+    tot = 0.0
+    for j in range(n_z):
+        for i in range(n):
+            if mask[j, i] != FREE or SW[j, i] <= 0.0:
+                continue
+            iw = i - 1 if i > 0 else n - 1
+            ie = i + 1 if i < n - 1 else 0
+            pk = P[j, i]
+            snb = AE[j, i] * P[j, ie] + AE[j, iw] * P[j, iw]
+            asum = AE[j, i] + AE[j, iw]
+            if two_d:
+                snb += AN[j, i] * P[j + 1, i] + AN[j - 1, i] * P[j - 1, i]
+                asum += AN[j, i] + AN[j - 1, i]
+            if model == MODEL_JFO:
+                ce = CE[j, i]
+                cw = CE[j, iw]
+                out = ce * (G[j, i] if ce > 0.0 else G[j, ie]) - cw * (G[j, iw] if cw > 0.0 else G[j, i])
+                r = snb - asum * pk - out - (TA[j, i] * G[j, i] + TB[j, i])
+            else:
+                if pk <= 0.0:
+                    continue
+                r = snb - asum * pk - RR[j, i]
+            tot -= r
+    return tot
 
 
 @njit(cache=True)
