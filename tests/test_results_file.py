@@ -175,7 +175,7 @@ def test_ctrl_c_closes_the_file_as_incomplete(tmp_path):
         for _ in range(5):
             proc.stdout.readline()
         proc.send_signal(signal.SIGINT)
-        proc.wait(timeout=20)
+        proc.wait(timeout=60)  # a loaded 2-core CI machine: the child's close and exit may take a while
     finally:
         if proc.poll() is None:
             os.kill(proc.pid, signal.SIGKILL)

@@ -69,10 +69,12 @@ the shortest dataset, i.e. every sample whose append finished. Channels are load
 
 from __future__ import annotations
 
+import contextlib
 import datetime as _dt
 import difflib
 import math
 import re
+import signal
 from pathlib import Path
 
 import numpy as np
@@ -182,6 +184,21 @@ def _write_attrs(obj, attrs: dict):
             obj.attrs[k] = v
 
 
+@contextlib.contextmanager
+def _interrupts_held():
+    """Hold Ctrl-C (SIGINT) back while HDF5 writes: a KeyboardInterrupt raised inside h5py mid-write can
+    leave its lock held, and the run then hangs in close() instead of ending with a partial file. The
+    held signal arrives as soon as the block is written."""
+    if not hasattr(signal, "pthread_sigmask"):  # Windows: no signal masks
+        yield
+        return
+    old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, old)
+
+
 class ResultWriter:
     """Write one run to ``path`` (HDF5); use as a context manager.
 
@@ -285,12 +302,13 @@ class ResultWriter:
         a, b = self._n, self._n + n
         # Channels first, time last: a reader takes the shortest dataset as the sample count, so a
         # kill between two resizes can never expose a time without its data.
-        for j, d in enumerate(self._ds):
-            d.resize((b,))
-            d[a:b] = data[:, j]
-        self._t.resize((b,))
-        self._t[a:b] = t
-        self._f.flush()
+        with _interrupts_held():
+            for j, d in enumerate(self._ds):
+                d.resize((b,))
+                d[a:b] = data[:, j]
+            self._t.resize((b,))
+            self._t[a:b] = t
+            self._f.flush()
         self._n = b
         self._t_last = float(t[-1])
 
@@ -312,12 +330,13 @@ class ResultWriter:
         import h5py
 
         self._closed = True
-        self._f.close()
-        with h5py.File(self.path, "r+") as f:
-            _write_attrs(f[STATS], self._stats)
-            f.attrs["closed"] = _now()
-            f.attrs["end_reason"] = reason or ("completed" if complete else "closed incomplete")
-            f.attrs["complete"] = bool(complete)
+        with _interrupts_held():  # a second Ctrl-C must not leave the file without its end marks
+            self._f.close()
+            with h5py.File(self.path, "r+") as f:
+                _write_attrs(f[STATS], self._stats)
+                f.attrs["closed"] = _now()
+                f.attrs["end_reason"] = reason or ("completed" if complete else "closed incomplete")
+                f.attrs["complete"] = bool(complete)
 
     def __enter__(self):
         return self
