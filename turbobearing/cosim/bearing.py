@@ -18,13 +18,12 @@ One class per bearing kind; each says which model-file kind it adapts and how it
 
 from __future__ import annotations
 
-import math
 import tomllib
 
 import numpy as np
 
 from turbobearing.bearings.factory import build_bearing
-from turbobearing.bearings.interface import FORCE_NAMES, KIN_NAMES, N_FORCE, N_KIN
+from turbobearing.bearings.interface import KIN_NAMES, N_KIN
 from turbobearing.bearings.linearisation import journal_coefficients
 from turbobearing.cosim.component import Component, CosimInputError, Var, fmi_unit
 from turbobearing.cosim import modelparams as mp

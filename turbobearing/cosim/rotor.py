@@ -17,7 +17,6 @@ reference starts.
 
 from __future__ import annotations
 
-import math
 import tomllib
 
 import numpy as np

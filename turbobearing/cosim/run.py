@@ -3,9 +3,6 @@
 from __future__ import annotations
 
 import time
-from pathlib import Path
-
-import numpy as np
 
 from turbobearing.cosim.master import Master
 from turbobearing.cosim.model_system import record_map, system_for_model

@@ -16,8 +16,6 @@ import shutil
 import zipfile
 from pathlib import Path
 
-import numpy as np
-
 from turbobearing.cosim.pythonfmu_exit import guard_pythonfmu_exit
 from turbobearing.errors import TurbobearingError
 
