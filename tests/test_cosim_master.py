@@ -80,3 +80,17 @@ def test_rotor_outputs_follow_its_parameters_in_initialisation_mode():
     assert abs(default - model.operation.speed_start) < 1e-9 * default
     assert abs(in_init - 30000 * np.pi / 30) < 1e-9 * in_init
     assert in_init == after
+
+
+def test_a_wiring_error_closes_the_fmus_already_loaded(monkeypatch):
+    from turbobearing.cosim import master as M
+    from turbobearing.cosim.slaves import CosimError
+
+    closed = []
+    orig = M.FmuSlave.close
+    monkeypatch.setattr(M.FmuSlave, "close", lambda self: (closed.append(self.name), orig(self)))
+    system = system_for_model(load_model("tc-ffrb"), built_fmus(), H, "jacobi")
+    system.connect("rotor.shaft.speed", "turbine.no.such.input")
+    with pytest.raises(CosimError, match="no.such.input"):
+        Master(system)
+    assert sorted(closed) == ["compressor", "rotor", "turbine"]

@@ -81,9 +81,17 @@ class Master:
             for n, c in system.components.items():
                 inproc = inprocess and has_component(c.source)
                 self.slaves[n] = InprocSlave(n, c.source) if inproc else FmuSlave(n, c.source, logging)
+            self._wire(system, order, coefficients)
         except Exception:
-            self.close()
+            self.close()  # the FMUs loaded so far (unknown variable, algebraic loop, a bad FMU)
             raise
+        self.time = system.start_time
+        self._anchor, self._k = self.time, 0  # communication point = _anchor + _k * step_size
+        self.profile = {"exchange": 0.0, "do_step": {n: 0.0 for n in self.slaves}, "steps": 0} if profile else None
+        self._initialized = False
+        self.rejected = 0
+
+    def _wire(self, system, order, coefficients):
         # coefficient connections: by default only for the implicit method; coefficients=True keeps them
         # for jacobi/gauss-seidel too (what a third-party Jacobi host does with our .ssd)
         use_coef = self.method == "implicit" if coefficients is None else bool(coefficients)
@@ -100,11 +108,6 @@ class Master:
         no_ft = [n for n in names if not self.slaves[n].feedthrough]
         self.order = list(order or system.order or (no_ft + [n for n in names if n not in no_ft]))
         self._resolve_links = self._feedthrough_order()
-        self.time = system.start_time
-        self._anchor, self._k = self.time, 0  # communication point = _anchor + _k * step_size
-        self.profile = {"exchange": 0.0, "do_step": {n: 0.0 for n in names}, "steps": 0} if profile else None
-        self._initialized = False
-        self.rejected = 0
 
     def _feedthrough_order(self):
         """Links ordered so that a feedthrough component's outputs are read after its inputs were set."""
