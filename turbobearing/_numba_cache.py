@@ -14,7 +14,10 @@ import os
 import shutil
 from pathlib import Path
 
-KEEP = 4  # cache generations kept (others are pruned)
+# Generations kept: those used in the last few days, at most KEEP (~15 MB each). Counting alone (4 before)
+# let two checkouts of different sources on one machine evict each other's compilation on every import.
+KEEP = 12
+MAX_AGE_S = 3 * 24 * 3600.0
 
 
 def cache_root() -> Path:
@@ -51,10 +54,13 @@ def configure() -> Path | None:
 
 
 def _prune(root: Path, keep: Path) -> None:
+    """Mark ``keep`` as used now; remove generations unused for MAX_AGE_S and all but the KEEP newest."""
     try:
-        gens = sorted((d for d in root.iterdir() if d.is_dir() and d != keep), key=lambda d: d.stat().st_mtime, reverse=True)
-        for d in gens[KEEP - 1:]:
-            shutil.rmtree(d, ignore_errors=True)
         os.utime(keep)
+        now = keep.stat().st_mtime
+        gens = sorted((d for d in root.iterdir() if d.is_dir() and d != keep), key=lambda d: d.stat().st_mtime, reverse=True)
+        for i, d in enumerate(gens):
+            if i >= KEEP - 1 or now - d.stat().st_mtime > MAX_AGE_S:
+                shutil.rmtree(d, ignore_errors=True)
     except OSError:
         pass
