@@ -3,7 +3,7 @@
     python build_fmu.py [--out dist] [--model tc-ffrb] [--only BeamRotor] [--no-validate]
                         [--container 2|3 [--coupling jacobi|gauss-seidel] [--step S]]
 
-Writes ``<out>/FloatingRingBearing.fmu`` and ``<out>/BeamRotor.fmu``; ``--container N`` (repeatable) also
+Writes ``<out>/FloatingRingBearing.fmu``, ``<out>/BeamRotor.fmu`` and ``<out>/TurbochargerSystem.fmu``; ``--container N`` (repeatable) also
 ``<out>/<model>_container_fmi<N>.fmu``, one FMU of the whole system made with fmu-manipulation-toolbox
 (``turbobearing.cosim.container``). Each FMU embeds the model file as
 ``resources/model.toml`` (parameter start values are the values of the model built from it) and bundles
@@ -50,6 +50,7 @@ FMU_SRC = HERE / "fmu_src"
 FMUS = {
     "FloatingRingBearing": "floating_ring",
     "BeamRotor": "beam_rotor",
+    "TurbochargerSystem": "turbocharger",
 }
 
 SHIM = '''\

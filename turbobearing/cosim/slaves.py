@@ -192,8 +192,10 @@ class FmuSlave:
 def _component_classes():
     from turbobearing.cosim.bearing import FloatingRingComponent
     from turbobearing.cosim.rotor import RotorComponent
+    from turbobearing.cosim.turbocharger import TurbochargerComponent
 
-    return {"FloatingRingBearing": FloatingRingComponent, "BeamRotor": RotorComponent}
+    return {"FloatingRingBearing": FloatingRingComponent, "BeamRotor": RotorComponent,
+            "TurbochargerSystem": TurbochargerComponent}
 
 
 def has_component(fmu) -> bool:

@@ -1,0 +1,132 @@
+"""The whole rotor–bearing system of a model file as one co-simulation component: housings in, motion,
+housing forces and every bearing diagnostic out.
+
+Why: a powertrain co-simulation wants the turbocharger as one block on its engine block. Coupled from
+the rotor and bearing components, each communication step pays three integrations and the coupling error
+of the journal interfaces; this component is the monolithic model (``AssembledSystem`` with the model's
+films and speed programme), whose only co-simulation interfaces are the housings. With housings at rest
+it is the monolithic run.
+
+Variables: parameters are the rotor component's (``rotor.*``, ``body[i].*``, ``operation.*``, ...) plus
+each bearing's, prefixed with its name (``turbine.inner.clearance_um``); inputs ``<bearing>.housing.x``,
+``.y``, ``.vx``, ``.vy`` (linear in time over a step, like a bearing component's); outputs are the
+channels of the monolithic results file: ``shaft.set_speed``, ``shaft.speed``, ``shaft.angle``,
+``<point>.x`` … ``.vy``, ``<bearing>.journal.x`` … ``.vy`` and ``<bearing>.<output>`` for every bearing
+output (``turbine.housing_force.x``, ``compressor.ring.speed``, …).
+"""
+
+from __future__ import annotations
+
+import tomllib
+
+import numpy as np
+
+from turbobearing.cosim import modelparams as mp
+from turbobearing.cosim.component import Component, Var, fmi_unit
+from turbobearing.errors import TurbobearingError
+from turbobearing.model.loader import parse_model
+from turbobearing.system import integrators as I
+from turbobearing.system import rhs as R
+from turbobearing.system.assembly import DEFAULT_MODES, AssembledSystem
+
+_HOUSING = (("x", "m", "displacement x"), ("y", "m", "displacement y"),
+            ("vx", "m/s", "velocity x"), ("vy", "m/s", "velocity y"))
+
+
+def output_name(channel: str) -> str:
+    """Results-file channel -> variable name ("bearings/turbine/force.x" -> "turbine.force.x")."""
+    parts = channel.split("/")
+    if parts[0] == "rotor":
+        return {"set_speed": "shaft.set_speed", "speed": "shaft.speed", "angle": "shaft.angle"}[parts[1]]
+    return ".".join(parts[1:])
+
+
+class TurbochargerComponent(Component):
+    state_attributes = ("y", "h_int", "work")
+    outputs_in_init = True  # a host may read them before the first step
+
+    def __init__(self, model_source: str):
+        super().__init__()
+        self.source = model_source
+        data = tomllib.loads(model_source)
+        model = parse_model(model_source, "<embedded model>")
+        self.rotor_params = mp.rotor_parameters(data)
+        for p in self.rotor_params:
+            self.add(Var(p.name, "parameter", p.unit, p.description, p.start))
+        self.bearing_params = []
+        for i, b in enumerate(model.bearings):
+            # gravity and the model's name are the rotor's (model.*): not repeated per bearing
+            params = [p for p in mp.bearing_parameters(data, i) if not p.name.startswith("model.")]
+            self.bearing_params.append((b.name, params))
+            for p in params:
+                self.add(Var(f"{b.name}.{p.name}", "parameter", p.unit, f"{b.name}: {p.description}", p.start))
+        self.add(Var("solver.n_modes", "parameter", "1", "fixed-interface modes kept by the Craig-Bampton reduction",
+                     DEFAULT_MODES, type="Integer", lo=0, hi=200))
+        self.add(Var("solver.rtol", "parameter", "1", "relative tolerance of the internal integration",
+                     1e-4, lo=1e-10, hi=1e-1))
+        self.housing_vrs = [np.array([self.add(Var(f"{b.name}.housing.{q}", "input", u,
+                                                   f"{b.name} housing {d} (unconnected: rigid, at rest)", 0.0))
+                                      for q, u, d in _HOUSING]) for b in model.bearings]
+        system = AssembledSystem(model)
+        init = self._initial_row(system)
+        self.out_vrs = np.array([self.add(Var(output_name(ch), "output", fmi_unit(u), ch.replace("/", " "), x))
+                                 for (ch, u), x in zip(system.channels(), init)])
+        self.finish_declaration()
+        self.y = np.zeros(0)
+        self.h_int = 1e-6
+
+    @staticmethod
+    def _initial_row(system) -> np.ndarray:
+        row = np.zeros(len(system.channels()))
+        try:
+            y0 = system.initial_state()
+            R.sample(0.0, y0, system.S, np.zeros_like(y0), np.zeros(system.bout_size), row)
+        except TurbobearingError:
+            pass
+        return row
+
+    def _initialize(self) -> None:
+        values = {p.name: self.v[self.index[p.name]] for p in self.rotor_params}
+        data = mp.apply_parameters(tomllib.loads(self.source), self.rotor_params, values)
+        for i, (name, params) in enumerate(self.bearing_params):
+            values = {p.name: self.v[self.index[f"{name}.{p.name}"]] for p in params}
+            data = mp.apply_parameters(data, params, values, i)
+        model = parse_model(mp.dumps(data), "turbocharger parameters")
+        self.system = AssembledSystem(model, n_modes=int(self.v[self.index["solver.n_modes"]]))
+        self.y = self.system.initial_state()
+        self.rtol = float(self.v[self.index["solver.rtol"]])
+        self.atol = self.system.atol(self.rtol)
+        self.bout = np.zeros(self.system.bout_size)
+        self.dy = np.zeros_like(self.y)
+        self.row = np.zeros(len(self.system.channels()))
+        self.stats = I.new_stats()
+        self.t_rec = np.array([np.inf])  # no records inside a step
+        self.rec_t = np.zeros(1)
+        self.rec = np.zeros((1, 1))
+        self.h_int = 1e-6
+        self.work = I.new_rosw_work(self.y.size)
+        self._outputs(self.time)
+
+    def _outputs(self, t: float) -> None:
+        R.sample(t, self.y, self.system.S, self.dy, self.bout, self.row)
+        self.v[self.out_vrs] = self.row
+
+    def _step(self, t: float, h: float) -> None:
+        ext = self.system.ext
+        for b, vrs in enumerate(self.housing_vrs):
+            ext[b, 4:8] = self.v[vrs]
+            ext[b, 8] = t
+        t_end = t + h
+        steps0 = self.stats[I.STAT_STEPS]
+        tt, _, _, status = I.rosw_work(self.y, t, t_end, min(self.h_int, h), self.system.S, self.atol, self.rtol, h,
+                                       np.inf, self.t_rec, self.rec_t, self.rec, self.bout, self.stats, *self.work)
+        if status == I.STATUS_NONFINITE or (status == I.STATUS_UNDERFLOW and t_end - tt > 1e-12 * max(1.0, abs(t_end))):
+            raise TurbobearingError(f"turbocharger: integration failed at t = {tt:.9g} s "
+                                    f"({'non-finite state' if status == I.STATUS_NONFINITE else 'step size underflow'}); "
+                                    "a bearing may be in hard contact")
+        # next call's first step: this call's mean step (see BearingComponent._step)
+        self.h_int = 2.0 * h / max(self.stats[I.STAT_STEPS] - steps0, 1.0)
+        self._outputs(t_end)
+
+    def _refresh(self, group: int) -> None:  # every output is a state or follows from one: no lazy groups
+        pass
