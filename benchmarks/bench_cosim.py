@@ -1,6 +1,6 @@
 """Co-simulation against the monolithic model: error per coupling and communication step, cost per step.
 
-    python benchmarks/bench_cosim.py [--fmus DIR] [--speed RPM] [--duration S] [--runup S]
+    python benchmarks/bench_cosim.py [--fmus DIR] [--speed RPM] [--duration S] [--runup S] [--system-runup S]
 
 1. Constant speed (default 20 krpm, 20 ms): for each coupling (jacobi, gauss-seidel, implicit) and
    communication step, the largest deviation of the compressor-nose displacement from the monolithic
@@ -8,6 +8,8 @@
    the nose motion; a run whose component refuses a step (journal outside the clearance) is unstable.
 2. Run-up wall time, co-simulation (FMI and in process) against the monolithic run-up, measured here,
    and where the microseconds of a communication step go.
+3. The whole default run-up with TurbochargerSystem.fmu (the monolithic model as one FMU) stepped by the
+   master through FMI at 100 µs, against the monolithic run: wall-time ratio and nose p2p per 0.1 s.
 """
 
 from __future__ import annotations
@@ -70,6 +72,8 @@ def main(argv=None):
     ap.add_argument("--duration", type=float, default=0.02)
     ap.add_argument("--runup", type=float, default=0.08, help="run-up duration for the timing (s)")
     ap.add_argument("--steps", default="2.5e-6,5e-6,1e-5,2e-5,4e-5")
+    ap.add_argument("--system-runup", type=float, default=5.0,
+                    help="run-up duration (s) for TurbochargerSystem.fmu against the monolithic model (0: skip)")
     a = ap.parse_args(argv)
     model = load_model("tc-ffrb")
     fmus = a.fmus
@@ -110,6 +114,42 @@ def main(argv=None):
             parts = ", ".join(f"{k[3:]} {v:.0f}" for k, v in s.items() if k.startswith("us_") and k != "us_per_step")
             print(f"co-sim {'in-process' if inproc else 'FMI'} h={h:g}: {s['wall_s']:.2f} s stepping "
                   f"(+{s['init_s']:.1f} s start), ratio {s['wall_s'] / t_mono:.1f}x; {s['us_per_step']:.0f} us/step ({parts})")
+    if a.system_runup > 0:
+        system_fmu_runup(model, fmus, a.system_runup, 1e-4)
+
+
+def system_fmu_runup(model, fmus, duration, step):
+    """The default run-up's first ``duration`` s: the monolithic model against TurbochargerSystem.fmu (the
+    same model as one FMU) stepped through FMI by the master; wall times and the nose p2p per 0.1 s."""
+    from turbobearing.cosim.master import Master
+    from turbobearing.cosim.system import System
+
+    sysm = AssembledSystem(model)
+    simulate(sysm, 0.002)  # warm
+    t0 = time.perf_counter()
+    mono = simulate(sysm, duration)
+    t_mono = time.perf_counter() - t0
+    s = System(name="tc", step=step, method="jacobi")
+    s.add_component("tc", Path(fmus) / "TurbochargerSystem.fmu")
+    with Master(s) as m:
+        m.initialize(stop_time=duration)
+        t0 = time.perf_counter()
+        t, data = m.run(duration, ["tc.compressor_nose.x", "tc.compressor_nose.y"])
+        t_co = time.perf_counter() - t0
+    ref = np.column_stack([np.interp(t, mono.time, mono[f"outputs/compressor_nose/{q}"]) for q in "xy"])
+    n = max(int(round(0.1 / step)), 1)
+
+    def p2p(xy):
+        k = xy.shape[0] // n
+        w = xy[:k * n].reshape(k, n, 2)
+        return 2 * np.hypot(np.ptp(w[:, :, 0], axis=1) / 2, np.ptp(w[:, :, 1], axis=1) / 2)
+
+    a, b = p2p(data), p2p(ref)
+    print(f"\n## TurbochargerSystem.fmu through FMI, {step * 1e6:.0f} us steps, run-up first {duration:g} s")
+    print(f"monolithic {t_mono:.2f} s, system FMU {t_co:.2f} s: ratio {t_co / t_mono:.2f}x, "
+          f"{1e6 * t_co / (duration / step):.0f} us per communication step")
+    print(f"nose p2p per 0.1 s (both sampled at the communication points): max {a.max() * 1e6:.1f} vs "
+          f"{b.max() * 1e6:.1f} um, median window deviation {np.median(np.abs(a - b) / b):.2%}")
 
 
 if __name__ == "__main__":
