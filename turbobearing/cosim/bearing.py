@@ -25,6 +25,7 @@ import numpy as np
 from turbobearing.bearings.factory import build_bearing
 from turbobearing.bearings.interface import KIN_NAMES, N_KIN
 from turbobearing.bearings.linearisation import journal_coefficients
+from turbobearing.cosim.stepping import advance
 from turbobearing.cosim.component import Component, CosimInputError, Var, fmi_unit
 from turbobearing.cosim import modelparams as mp
 from turbobearing.errors import TurbobearingError
@@ -124,10 +125,6 @@ class BearingComponent(Component):
         # the integrator's Jacobian and factors live across communication steps; they shape the next
         # steps, so they belong to the FMU state (exact rollback)
         self.work = I.new_rosw_work(self.y.size)
-        # no records inside a step: a one-row buffer and the next sampling time at infinity
-        self.t_rec = np.array([np.inf])
-        self.rec_t = np.zeros(1)
-        self.rec = np.zeros((1, 1))
         self.state_ready = False
         self.kin_eval[:] = self.v[self.kin_vrs]
 
@@ -174,19 +171,8 @@ class BearingComponent(Component):
         self.scal[R.SC_W1] = kin[4]
         y = self.y
         y[1] = kin[4]
-        t_end = t + h
-        steps0 = self.stats[I.STAT_STEPS]
-        tt, hh, _, status = I.rosw_work(y, t, t_end, min(self.h_int, h), self.S, self.atol, self.rtol, h,
-                                        np.inf, self.t_rec, self.rec_t, self.rec, self.bout, self.stats, *self.work)
-        if status == I.STATUS_NONFINITE or (status == I.STATUS_UNDERFLOW and t_end - tt > 1e-12 * max(1.0, abs(t_end))):
-            raise TurbobearingError(
-                f"bearing {self.bearing_name!r}: internal integration failed at t = {tt:.9g} s "
-                f"({'non-finite state' if status == I.STATUS_NONFINITE else 'step size underflow'}); "
-                "the ring may be in hard contact")
-        # next call's first step: this call's mean step (the returned step size is that of the last,
-        # truncated step to t_end, often tiny, and would make every call start small)
-        steps = self.stats[I.STAT_STEPS] - steps0
-        self.h_int = 2.0 * h / max(steps, 1.0)
+        self.h_int = advance(y, t, h, self.h_int, self.S, self.atol, self.rtol, self.bout, self.stats, self.work,
+                             f"bearing {self.bearing_name!r}", "; the ring may be in hard contact")
         # kinematics at the end of the step, as the step assumed them (the host may set new ones)
         self.kin_eval[:] = kin
         self.kin_eval[0] = kin[0] + kin[2] * h

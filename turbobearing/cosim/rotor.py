@@ -23,6 +23,7 @@ import numpy as np
 
 from turbobearing.bearings import coupling as C
 from turbobearing.cosim import modelparams as mp
+from turbobearing.cosim.stepping import advance
 from turbobearing.cosim.component import Component, Var
 from turbobearing.errors import TurbobearingError
 from turbobearing.model.loader import parse_model
@@ -122,9 +123,6 @@ class RotorComponent(Component):
         self.row_vrs = np.array([vr for vr, _ in self._row_map])
         self.row_cols = np.array([names.index(ch) for _, ch in self._row_map])
         self.stats = I.new_stats()
-        self.t_rec = np.array([np.inf])
-        self.rec_t = np.zeros(1)
-        self.rec = np.zeros((1, 1))
         self.h_int = 1e-6
         # rosw keeps its Jacobian and factors across communication steps; they shape the next steps,
         # so they belong to the FMU state (exact rollback)
@@ -159,22 +157,9 @@ class RotorComponent(Component):
             p[C.C_HFX] = -u[0]
             p[C.C_HFY] = -u[1]
             p[C.C_HTZ] = 0.0
-        t_end = t + h
-        steps0 = self.stats[I.STAT_STEPS]
-        args = (y, t, t_end, min(self.h_int, h), self.system.S, self.atol, self.rtol, h,
-                np.inf, self.t_rec, self.rec_t, self.rec, self.bout, self.stats)
-        if self.use_rosw:
-            tt, hh, _, status = I.rosw_work(*args, *self.work)
-        else:
-            tt, hh, _, status = I.dopri5(*args)
-        if status == I.STATUS_NONFINITE or (status == I.STATUS_UNDERFLOW and t_end - tt > 1e-12 * max(1.0, abs(t_end))):
-            raise TurbobearingError(f"rotor: internal integration failed at t = {tt:.9g} s "
-                                    f"({'non-finite state' if status == I.STATUS_NONFINITE else 'step size underflow'})")
-        # next call's first step: this call's mean step (the returned step size is that of the last,
-        # truncated step to t_end, often tiny, and would make every call start small)
-        steps = self.stats[I.STAT_STEPS] - steps0
-        self.h_int = 2.0 * h / max(steps, 1.0)
-        self._outputs(t_end)
+        self.h_int = advance(y, t, h, self.h_int, self.system.S, self.atol, self.rtol, self.bout, self.stats,
+                             self.work if self.use_rosw else None, "rotor")
+        self._outputs(t + h)
 
     def _refresh(self, group: int) -> None:  # no lazily computed outputs
         pass

@@ -22,6 +22,7 @@ import tomllib
 import numpy as np
 
 from turbobearing.cosim import modelparams as mp
+from turbobearing.cosim.stepping import advance
 from turbobearing.cosim.component import Component, Var, fmi_unit
 from turbobearing.errors import TurbobearingError
 from turbobearing.model.loader import parse_model
@@ -100,9 +101,6 @@ class TurbochargerComponent(Component):
         self.dy = np.zeros_like(self.y)
         self.row = np.zeros(len(self.system.channels()))
         self.stats = I.new_stats()
-        self.t_rec = np.array([np.inf])  # no records inside a step
-        self.rec_t = np.zeros(1)
-        self.rec = np.zeros((1, 1))
         self.h_int = 1e-6
         self.work = I.new_rosw_work(self.y.size)
         self._outputs(self.time)
@@ -116,17 +114,9 @@ class TurbochargerComponent(Component):
         for b, vrs in enumerate(self.housing_vrs):
             ext[b, 4:8] = self.v[vrs]
             ext[b, 8] = t
-        t_end = t + h
-        steps0 = self.stats[I.STAT_STEPS]
-        tt, _, _, status = I.rosw_work(self.y, t, t_end, min(self.h_int, h), self.system.S, self.atol, self.rtol, h,
-                                       np.inf, self.t_rec, self.rec_t, self.rec, self.bout, self.stats, *self.work)
-        if status == I.STATUS_NONFINITE or (status == I.STATUS_UNDERFLOW and t_end - tt > 1e-12 * max(1.0, abs(t_end))):
-            raise TurbobearingError(f"turbocharger: integration failed at t = {tt:.9g} s "
-                                    f"({'non-finite state' if status == I.STATUS_NONFINITE else 'step size underflow'}); "
-                                    "a bearing may be in hard contact")
-        # next call's first step: this call's mean step (see BearingComponent._step)
-        self.h_int = 2.0 * h / max(self.stats[I.STAT_STEPS] - steps0, 1.0)
-        self._outputs(t_end)
+        self.h_int = advance(self.y, t, h, self.h_int, self.system.S, self.atol, self.rtol, self.bout, self.stats,
+                             self.work, "turbocharger", "; a bearing may be in hard contact")
+        self._outputs(t + h)
 
     def _refresh(self, group: int) -> None:  # every output is a state or follows from one: no lazy groups
         pass
