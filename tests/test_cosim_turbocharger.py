@@ -85,3 +85,26 @@ def test_displaced_housings_carry_the_rotor_with_them():
     assert np.allclose(shift, 10e-6, rtol=0.05), shift
     # the rotor's weight still rests on the housings
     assert np.allclose(moved[2:], still[2:], rtol=0.02, atol=0.02)
+
+
+def test_cosim_command_runs_the_system_fmu_into_a_results_file(tmp_path):
+    import subprocess
+
+    from turbobearing.results import Results
+
+    fmus = built_fmus()
+    out = tmp_path / "cw"
+    r = subprocess.run([sys.executable, "-m", "turbobearing", "cosim", "tc-ffrb", "--whole", "--fmus", str(fmus),
+                        "--step", "1e-4", "--duration", "0.005", "--from", str(RPM), "--to", str(RPM), "--out", str(out)],
+                       capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr
+    assert "TurbochargerSystem.fmu" in r.stdout
+    model = load_model("tc-ffrb")
+    w = RPM * math.pi / 30
+    ref = simulate(AssembledSystem(model, dataclasses.replace(model.operation, speed_start=w, speed_end=w)), 0.005,
+                   rtol=1e-4, sample_rate=1 / H)
+    with Results(out / "results.h5") as res:
+        assert res.complete and [c for c, _ in ref.channels] == list(res.channels)
+        x = res.channel("outputs/compressor_nose/x")
+        xr = np.interp(res.time, ref.time, ref["outputs/compressor_nose/x"])
+        assert np.abs(x - xr).max() < 1e-3 * np.abs(xr).max()

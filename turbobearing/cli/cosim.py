@@ -11,7 +11,7 @@ from pathlib import Path
 from turbobearing.cli.common import add_model_argument
 from turbobearing.errors import ParameterError, check_range
 
-FMUS = ("BeamRotor.fmu", "FloatingRingBearing.fmu")
+FMUS = ("BeamRotor.fmu", "FloatingRingBearing.fmu", "TurbochargerSystem.fmu")
 
 
 def register(subparsers) -> None:
@@ -31,8 +31,12 @@ def register(subparsers) -> None:
     p.add_argument("--step", type=float, default=1e-5, help="communication step in s (default 1e-5)")
     p.add_argument("--fmus", default=None, help="folder holding BeamRotor.fmu and FloatingRingBearing.fmu built for MODEL")
     p.add_argument("--inprocess", action="store_true", help="call the FMUs' components directly (no FMI calls; faster)")
+    p.add_argument("--whole", action="store_true",
+                   help="co-simulate TurbochargerSystem.fmu, the whole model as one FMU, instead of the rotor and "
+                   "bearing FMUs (fast: the monolithic model's cost plus FMI per step; use --step 1e-4)")
     p.add_argument("--rollback", action="store_true", help="retry a refused communication step as two half steps")
-    p.add_argument("--every", type=int, default=4, help="record every N-th communication point (default 4)")
+    p.add_argument("--every", type=int, default=None,
+                   help="record every N-th communication point (default 4; with --whole 1)")
     p.set_defaults(func=run)
 
 
@@ -64,8 +68,9 @@ def run(args) -> int:
 
     model = load_model(args.model)
     step = check_range("--step", args.step, 0.0, 1e-3, lo_inclusive=False, unit=" s")
-    if args.every < 1:
-        raise ParameterError(f"--every = {args.every} must be >= 1")
+    every = (1 if args.whole else 4) if args.every is None else args.every
+    if every < 1:
+        raise ParameterError(f"--every = {every} must be >= 1")
     p = model.operation
     from_rpm = p.speed_start * 30 / 3.141592653589793 if args.from_rpm is None else check_range("--from", args.from_rpm, 0.0, unit=" rpm")
     to_rpm = p.speed_end * 30 / 3.141592653589793 if args.to_rpm is None else check_range("--to", args.to_rpm, 0.0, unit=" rpm")
@@ -77,7 +82,11 @@ def run(args) -> int:
         _build(args.model, fmu_dir)
     _check_fmus(fmu_dir, model)
     op = operation_values(from_rpm, to_rpm, duration)
-    system = system_for_model(model, fmu_dir, step, args.coupling, op)
+    if args.whole:
+        from turbobearing.cosim.run import whole_system
+        system, _ = whole_system(model, fmu_dir, step, op)
+    else:
+        system = system_for_model(model, fmu_dir, step, args.coupling, op)
     system.stop_time = duration
     system.to_ssd(out / "cosim.ssd")
 
@@ -85,31 +94,29 @@ def run(args) -> int:
         print(f"\r  t = {t:.4f} s", end="", file=sys.stderr, flush=True)
 
     rec = cosimulate(model, fmu_dir, duration, step, args.coupling, op, inprocess=args.inprocess,
-                     rollback=args.rollback, record_every=args.every)
+                     rollback=args.rollback, record_every=every, whole=args.whole)
     print(file=sys.stderr)
     _write_results(out, model, rec)
     _figures(out, rec, model)
     s = rec.stats
+    how = "TurbochargerSystem.fmu" if args.whole else f"coupling {args.coupling}"
     print(f"co-simulated {s['simulated_s']:.4g} s in {s['wall_s']:.1f} s ({s['communication_steps']} steps, "
-          f"{s['us_per_step']:.0f} us/step, coupling {args.coupling}, step {step:g} s)")
+          f"{s['us_per_step']:.0f} us/step, {how}, step {step:g} s)")
     print(f"results: {out / 'results.npz'}, figures: {out / 'cosim.png'}, system: {out / 'cosim.ssd'}")
     return 0
 
 
 def _write_results(out: Path, model, rec) -> None:
-    """Results with the monolithic channel names (turbobearing.results.ResultWriter once it is on main)."""
+    """Results with the monolithic channel names: results.h5 (the monolithic layout) and results.npz."""
     import numpy as np
 
-    try:
-        from turbobearing.results import ResultWriter  # the results-file format, when available
-    except ImportError:
-        ResultWriter = None
-    if ResultWriter is not None:
-        with ResultWriter(out / "results.h5", rec.channels, model_source=model.source,
-                          attrs={"model": model.name, "master": "turbobearing.cosim", "method": rec.stats["method"],
-                                 "step_s": rec.stats["step_s"]}) as w:
-            w.append(rec.time, rec.data)
-            w.set_stats({k: v for k, v in rec.stats.items() if isinstance(v, (int, float, str, bool))})
+    from turbobearing.results import ResultWriter
+
+    with ResultWriter(out / "results.h5", rec.channels, model_source=model.source,
+                      attrs={"model": model.name, "master": "turbobearing.cosim", "method": rec.stats["method"],
+                             "step_s": rec.stats["step_s"]}) as w:
+        w.append(rec.time, rec.data)
+        w.set_stats({k: v for k, v in rec.stats.items() if isinstance(v, (int, float, str, bool))})
     np.savez_compressed(out / "results.npz", time=rec.time, data=rec.data,
                         channels=np.array([c for c, _ in rec.channels]), units=np.array([u for _, u in rec.channels]),
                         model_source=np.array(model.source), stats=np.array(json.dumps(rec.stats, default=float)))
