@@ -159,12 +159,7 @@ class Master:
                 for l in self.links_into[n]:
                     l.read()
                     l.write()
-                if p:
-                    t1 = _time.perf_counter()
-                    self.slaves[n].do_step(t, h)
-                    p["do_step"][n] += _time.perf_counter() - t1
-                else:
-                    self.slaves[n].do_step(t, h)
+                self._do_step(n, t, h)
             return
         if p:
             t1 = _time.perf_counter()
@@ -178,12 +173,15 @@ class Master:
         if p:
             p["exchange"] += _time.perf_counter() - t1
         for n in self.order:
-            if p:
-                t1 = _time.perf_counter()
-                self.slaves[n].do_step(t, h)
-                p["do_step"][n] += _time.perf_counter() - t1
-            else:
-                self.slaves[n].do_step(t, h)
+            self._do_step(n, t, h)
+
+    def _do_step(self, n, t, h):
+        if self.profile:
+            t1 = _time.perf_counter()
+            self.slaves[n].do_step(t, h)
+            self.profile["do_step"][n] += _time.perf_counter() - t1
+        else:
+            self.slaves[n].do_step(t, h)
 
     def do_step(self, h=None):
         h = self.step_size if h is None else h

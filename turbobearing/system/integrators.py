@@ -101,6 +101,22 @@ def _finite(y):
     return True
 
 
+@njit(cache=True)
+def _clip_step(t, t_end, h, hmax):
+    """The step to try from t: h capped by hmax and cut to land on t_end. Returns (h, truncated, status),
+    status −1 to go on, STATUS_DONE if rounding left an empty interval, STATUS_UNDERFLOW if h < H_MIN."""
+    h = min(h, hmax)
+    truncated = False
+    if t_end - t <= h:
+        h = t_end - t
+        truncated = True
+        if h <= 1e-12 * max(abs(t_end), 1e-6):
+            return h, truncated, STATUS_DONE
+    if h < H_MIN:
+        return h, truncated, STATUS_UNDERFLOW
+    return h, truncated, -1
+
+
 # ------------------------------------------------------------------------------------------------
 # Dormand–Prince 5(4)
 _C = np.array([0.0, 1 / 5, 3 / 10, 4 / 5, 8 / 9, 1.0, 1.0])
@@ -134,14 +150,10 @@ def dopri5(y, t, t_end, h, S, atol, rtol, hmax, rec_dt, t_rec, rec_t, rec, bout,
         if n_rec >= rec_t.size:
             return t, h, n_rec, STATUS_FULL
         h_prop = h  # the controller's step; the last one may be cut to reach t_end
-        h = min(h, hmax)
-        truncated = False
-        if t_end - t <= h:
-            h = t_end - t
-            truncated = True
-            if h <= 1e-12 * max(abs(t_end), 1e-6):
-                return t_end, h_prop, n_rec, STATUS_DONE  # rounding left an empty interval
-        if h < H_MIN:
+        h, truncated, stop = _clip_step(t, t_end, h, hmax)
+        if stop == STATUS_DONE:
+            return t_end, h_prop, n_rec, STATUS_DONE
+        if stop == STATUS_UNDERFLOW:
             return t, h, n_rec, STATUS_UNDERFLOW
         accepted = False
         for s in range(1, 7):
@@ -322,22 +334,19 @@ def rosw_work(y, t, t_end, h, S, atol, rtol, hmax, rec_dt, t_rec, rec_t, rec, bo
     nq = int(S[S_SCAL][SC_N])  # rotor coordinates: their rows of J are [0 I 0] (see system.linalg)
     wrk = np.empty(n - nq)
     just_rejected = False
+    status = STATUS_DONE
     while t < t_end:
         if n_rec >= rec_t.size:
-            wst[W_AGE], wst[W_H_LU] = jac_age, h_lu
-            return t, h, n_rec, STATUS_FULL
+            status = STATUS_FULL
+            break
         h_prop = h  # the controller's step; the last one may be cut to reach t_end
-        h = min(h, hmax)
-        truncated = False
-        if t_end - t <= h:
-            h = t_end - t
-            truncated = True
-            if h <= 1e-12 * max(abs(t_end), 1e-6):
-                wst[W_AGE], wst[W_H_LU] = jac_age, h_lu
-                return t_end, h_prop, n_rec, STATUS_DONE  # rounding left an empty interval
-        if h < H_MIN:
-            wst[W_AGE], wst[W_H_LU] = jac_age, h_lu
-            return t, h, n_rec, STATUS_UNDERFLOW
+        h, truncated, stop = _clip_step(t, t_end, h, hmax)
+        if stop == STATUS_DONE:
+            t, h = t_end, h_prop
+            break
+        if stop == STATUS_UNDERFLOW:
+            status = STATUS_UNDERFLOW
+            break
         accepted = False
         if jac_age >= JAC_AGE:
             jacobian(t, y, f0, S, atol, rtol, bout, jac)
@@ -348,8 +357,8 @@ def rosw_work(y, t, t_end, h, S, atol, rtol, hmax, rec_dt, t_rec, rec_t, rec, bo
             h_lu = -1.0
         if h != h_lu:
             if not w_factor(jac, 1.0 / (h * _RG), nq, lu, piv):
-                wst[W_AGE], wst[W_H_LU] = jac_age, h_lu
-                return t, h, n_rec, STATUS_NONFINITE
+                status = STATUS_NONFINITE
+                break
             stats[STAT_NLU] += 1
             h_lu = h
         _rosw_stages(t, y, h, S, f0, ft, jac, lu, piv, nq, u, ys, fs, y1, err, wrk, bout, stats)
@@ -378,7 +387,7 @@ def rosw_work(y, t, t_end, h, S, atol, rtol, hmax, rec_dt, t_rec, rec_t, rec, bo
                 jac_age = JAC_AGE  # retry with a fresh Jacobian unless it is fresh already
         h = h_prop if (accepted and truncated) else h * fac
     wst[W_AGE], wst[W_H_LU] = jac_age, h_lu
-    return t, h, n_rec, STATUS_DONE
+    return t, h, n_rec, status
 
 
 INTEGRATORS = {"rosw": rosw, "dopri5": dopri5, "rk4": rk4}
