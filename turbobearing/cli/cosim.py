@@ -9,6 +9,7 @@ import zipfile
 from pathlib import Path
 
 from turbobearing.cli.common import add_model_argument
+from turbobearing.cosim.system import METHODS
 from turbobearing.errors import ParameterError, check_range
 
 FMUS = ("BeamRotor.fmu", "FloatingRingBearing.fmu", "TurbochargerSystem.fmu")
@@ -26,7 +27,7 @@ def register(subparsers) -> None:
     p.add_argument("--to", dest="to_rpm", type=float, default=None, help="end speed in rpm (default: the model's)")
     p.add_argument("--duration", type=float, default=None, help="run-up time in s (default: the model's)")
     p.add_argument("--out", required=True, help="output folder")
-    p.add_argument("--coupling", choices=("jacobi", "gauss-seidel", "implicit"), default="implicit",
+    p.add_argument("--coupling", choices=METHODS, default="implicit",
                    help="communication step method (default implicit: stabilised by the bearings' linearised coefficients)")
     p.add_argument("--step", type=float, default=1e-5, help="communication step in s (default 1e-5)")
     p.add_argument("--fmus", default=None, help="folder holding BeamRotor.fmu and FloatingRingBearing.fmu built for MODEL")

@@ -27,6 +27,7 @@ from turbobearing.bearings.interface import KIN_NAMES, N_KIN
 from turbobearing.bearings.linearisation import journal_coefficients
 from turbobearing.cosim.stepping import advance
 from turbobearing.cosim.component import Component, CosimInputError, Var, fmi_unit
+from turbobearing.cosim import interface_model as IM
 from turbobearing.cosim import modelparams as mp
 from turbobearing.errors import TurbobearingError
 from turbobearing.model.loader import parse_model
@@ -58,7 +59,7 @@ class BearingComponent(Component):
     """Shared adapter of every bearing kind (subclasses: ``kind``, ``_initial_state``, ``_geometry_check``)."""
 
     kind = ""  # model-file bearing kind this component adapts
-    state_attributes = ("y", "h_int", "kin_eval", "state_ready", "work")
+    state_attributes = ("y", "h_int", "kin_eval", "state_ready", "work", "h_if", "work_if", "mean")
 
     def __init__(self, model_source: str, bearing_name: str | None = None):
         super().__init__()
@@ -70,7 +71,6 @@ class BearingComponent(Component):
         self.model_params = mp.bearing_parameters(data, self.bearing_index)
         model = parse_model(model_source, "<embedded model>")
         spec = model.bearings[self.bearing_index]
-        self.bearing_name = spec.name
         proto = build_bearing(spec, model.gravity)  # names and units of outputs and states only
         for p in self.model_params:
             self.add(Var(p.name, "parameter", p.unit, p.description, p.start))
@@ -79,8 +79,15 @@ class BearingComponent(Component):
                      1e-4, lo=1e-10, hi=1e-1))
         self.kin_vrs = np.array([self.add(Var(n, "input", u, d, 0.0, required=r))
                                  for n, u, d, r in zip(KIN_NAMES, _KIN_UNITS, _KIN_DESC, _KIN_REQUIRED)])
+        self.if_vrs = np.array([self.add(Var(n, "input", u, d, 0.0))
+                                for n, u, d in zip(IM.NAMES, IM.UNITS, IM.DESCRIPTIONS)])
         self.g_out = self.new_group()
         self.g_coef = self.new_group()
+        self.g_mean = self.new_group()
+        self.mean_vrs = np.array([self.add(Var(f"force_mean.{q}", "output", "N",
+                                               f"mean force on the journal over the last step (impulse / step), {q}; "
+                                               "before the first step the force at the inputs", 0.0, group=self.g_mean))
+                                  for q in "xy"])
         self.out_vrs = np.array([
             self.add(Var(n, "output", fmi_unit(u), _FORCE_DESC.get(n, n.replace("_", " ")), 0.0,
                          depends_on=KIN_NAMES, group=self.g_out))
@@ -92,6 +99,8 @@ class BearingComponent(Component):
         self.finish_declaration()
         self.y = np.zeros(2 + proto.n_states)
         self.h_int = 1e-7
+        self.h_if = 1e-7
+        self.mean = np.full(2, np.nan)  # no step yet
         self.kin_eval = np.zeros(N_KIN)
         self.state_ready = False
 
@@ -102,7 +111,7 @@ class BearingComponent(Component):
     def _initialize(self) -> None:
         values = {p.name: self.v[self.index[p.name]] for p in self.model_params}
         text = mp.model_text(self.source, self.model_params, values, self.bearing_index)
-        model = parse_model(text, f"bearing {self.bearing_name!r} parameters")
+        model = parse_model(text, "bearing parameters")
         self.model = model
         self.bearing = build_bearing(model.bearings[self.bearing_index], model.gravity)
         b = self.bearing
@@ -125,6 +134,12 @@ class BearingComponent(Component):
         # the integrator's Jacobian and factors live across communication steps; they shape the next
         # steps, so they belong to the FMU state (exact rollback)
         self.work = I.new_rosw_work(self.y.size)
+        # interface coupling (used when the rotor's interface signals are connected): the bearing on the
+        # local journal model, its own integrator step and Jacobian
+        self.jm = IM.JournalModel(b, model.gravity)
+        self.atol_if = self.rtol * self.jm.state_scales()
+        self.work_if = I.new_rosw_work(self.jm.y.size)
+        self.mean = np.full(2, np.nan)
         self.state_ready = False
         self.kin_eval[:] = self.v[self.kin_vrs]
 
@@ -153,6 +168,12 @@ class BearingComponent(Component):
         if group == self.g_out:
             self.bearing.kernel(self.params, self.ws, state, self.kin_eval, self.dstate, self.out)
             self.v[self.out_vrs] = self.out
+        elif group == self.g_mean:
+            if np.isnan(self.mean[0]):
+                self._refresh(self.g_out)
+                self.v[self.mean_vrs] = self.out[:2]
+            else:
+                self.v[self.mean_vrs] = self.mean
         else:
             journal_coefficients(self.bearing, state, self.kin_eval, self.ws, self.k, self.c, self.out_fd, self.dstate_fd)
             self.v[self.coef_vrs[:4]] = self.k.ravel()
@@ -163,6 +184,10 @@ class BearingComponent(Component):
         self._ensure_state()
         kin = self.v[self.kin_vrs]
         self._geometry_check(kin)
+        signals = self.v[self.if_vrs]
+        if signals[IM.I_G:IM.I_G + 4].any():
+            self._step_interface(t, h, kin, signals)
+            return
         ext = self.ext
         ext[0, 0:4] = kin[0:4]
         ext[0, 4:8] = kin[5:9]
@@ -172,11 +197,27 @@ class BearingComponent(Component):
         y = self.y
         y[1] = kin[4]
         self.h_int = advance(y, t, h, self.h_int, self.S, self.atol, self.rtol, self.bout, self.stats, self.work,
-                             f"bearing {self.bearing_name!r}", "; the ring may be in hard contact")
+                             "bearing", "; the ring may be in hard contact")
+        self.mean[:] = np.nan  # no mean force without the journal model: force_mean is the force
         # kinematics at the end of the step, as the step assumed them (the host may set new ones)
+        self._end_kinematics(kin, h, kin[0] + kin[2] * h, kin[1] + kin[3] * h, kin[2], kin[3])
+
+    def _step_interface(self, t, h, kin, signals) -> None:
+        """The step on the rotor's local journal model (``interface_model``): journal, ring and films
+        integrated together; the mean force over the step is the output the rotor holds."""
+        jm = self.jm
+        jm.start_step(t, kin[0:2], kin[2:4], kin[4], signals, self.y[2:])
+        jm.ext[0, 4:8] = kin[5:9]
+        self.h_if = advance(jm.y, t, h, self.h_if, jm.S, self.atol_if, self.rtol, jm.bout, self.stats, self.work_if,
+                            "bearing", "; the ring may be in hard contact")
+        self.y[2:] = jm.y[jm.s0:]
+        self.y[1] = kin[4]
+        self.mean[:] = jm.mean_force(h)
+        self._end_kinematics(kin, h, *jm.journal())
+
+    def _end_kinematics(self, kin, h, x, y, vx, vy) -> None:
         self.kin_eval[:] = kin
-        self.kin_eval[0] = kin[0] + kin[2] * h
-        self.kin_eval[1] = kin[1] + kin[3] * h
+        self.kin_eval[0:4] = x, y, vx, vy
         self.kin_eval[5] = kin[5] + kin[7] * h
         self.kin_eval[6] = kin[6] + kin[8] * h
 
@@ -188,7 +229,7 @@ class BearingComponent(Component):
             self.stale[self.g_out] = False
         if not np.all(np.isfinite(self.out)):
             bad = [n for n, x in zip(self.bearing.out_names, self.out) if not np.isfinite(x)]
-            raise TurbobearingError(f"bearing {self.bearing_name!r}: output {bad[0]} is not finite at the inputs "
+            raise TurbobearingError(f"bearing: output {bad[0]} is not finite at the inputs "
                                     f"{dict(zip(KIN_NAMES, kin.tolist()))}")
 
     def _geometry_check(self, kin) -> None:
@@ -227,12 +268,12 @@ class FloatingRingComponent(BearingComponent):
         e_i, e_o = self.out[D_EPS_I], self.out[D_EPS_O]
         if not e_i < 1.0:
             raise CosimInputError(
-                f"bearing {self.bearing_name!r}: inputs journal.x = {kin[0]:.6g} m, journal.y = {kin[1]:.6g} m put the "
+                f"bearing: inputs journal.x = {kin[0]:.6g} m, journal.y = {kin[1]:.6g} m put the "
                 f"journal outside the inner clearance (eccentricity ratio {e_i:.4g} >= 1 relative to the ring at "
                 f"({self.y[2]:.6g}, {self.y[3]:.6g}) m)")
         if not e_o < 1.0:
             raise CosimInputError(
-                f"bearing {self.bearing_name!r}: inputs housing.x = {kin[5]:.6g} m, housing.y = {kin[6]:.6g} m put the "
+                f"bearing: inputs housing.x = {kin[5]:.6g} m, housing.y = {kin[6]:.6g} m put the "
                 f"ring outside the outer clearance (eccentricity ratio {e_o:.4g} >= 1)")
 
 

@@ -14,6 +14,10 @@ Communication step methods:
   bearings' linearised stiffness and damping travel with their forces, so the rotor integrates the
   bearing force as F0 − K Δr − C Δv within the step; then every component steps. Connections into
   ``*.stiffness.*``/``*.damping.*`` inputs are used only by this method (the others hold forces).
+* ``interface``: Gauss–Seidel with the components that feed through (the bearings) first: each bearing
+  integrates journal, film and ring together on the rotor's local journal model (the rotor's
+  ``<station>.interface.*`` outputs, ``turbobearing.cosim.interface_model``) and hands the mean force
+  of the step (``force_mean.*``) to the rotor, which then holds it over the same step.
 
 ``inprocess=True`` runs turbobearing's own FMUs as their components in this process (no FMI, same
 results); any other FMU of the system (e.g. a housing model) still runs through FMI.
@@ -106,7 +110,8 @@ class Master:
         self.links_into = {n: [l for l in self.links if l.dst.name == n] for n in self.slaves}
         names = list(self.slaves)
         no_ft = [n for n in names if not self.slaves[n].feedthrough]
-        self.order = list(order or system.order or (no_ft + [n for n in names if n not in no_ft]))
+        ft = [n for n in names if n not in no_ft]
+        self.order = list(order or system.order or (ft + no_ft if self.method == "interface" else no_ft + ft))
         self._resolve_links = self._feedthrough_order()
 
     def _feedthrough_order(self):
@@ -154,7 +159,7 @@ class Master:
 
     def _step_all(self, t, h):
         p = self.profile
-        if self.method == "gauss-seidel":
+        if self.method in ("gauss-seidel", "interface"):
             for n in self.order:
                 for l in self.links_into[n]:
                     l.read()

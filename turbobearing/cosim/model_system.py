@@ -12,6 +12,7 @@ import tomllib
 from pathlib import Path
 
 from turbobearing.cosim import modelparams as mp
+from turbobearing.cosim.interface_model import NAMES as INTERFACE
 from turbobearing.cosim.system import System
 from turbobearing.errors import ParameterError
 from turbobearing.system.assembly import AssembledSystem
@@ -42,6 +43,13 @@ def system_for_model(model, fmu_dir, step=1e-5, method="implicit", operation=Non
         for q in JOURNAL:
             sysm.connect(f"rotor.{b.name}.{q}", f"{b.name}.{q}")
         sysm.connect("rotor.shaft.speed", f"{b.name}.shaft.speed")
+        if method == "interface":  # the rotor's journal model in, the step's mean force out
+            for q in INTERFACE:
+                sysm.connect(f"rotor.{b.name}.{q}", f"{b.name}.{q}")
+            for q in "xy":
+                sysm.connect(f"{b.name}.force_mean.{q}", f"rotor.{b.name}.force.{q}")
+            sysm.connect(f"{b.name}.friction_torque", f"rotor.{b.name}.friction_torque")
+            continue
         for q in ("force.x", "force.y", "friction_torque") + COEFS:
             sysm.connect(f"{b.name}.{q}", f"rotor.{b.name}.{q}")
     return sysm

@@ -22,6 +22,7 @@ import tomllib
 import numpy as np
 
 from turbobearing.bearings import coupling as C
+from turbobearing.cosim import interface_model as IM
 from turbobearing.cosim import modelparams as mp
 from turbobearing.cosim.stepping import advance
 from turbobearing.cosim.component import Component, Var
@@ -86,6 +87,11 @@ class RotorComponent(Component):
                 what = "displacement" if unit == "m" else "velocity"
                 self._row_map.append((self.add(Var(f"{p}.{q}", "output", unit, f"output point {p}: {what} {q[-1]}",
                                                    init.get(ch, 0.0))), ch))
+        # the rotor as each bearing sees it (interface coupling): computed only when read
+        self.g_if = self.new_group()
+        self.if_vrs = [np.array([self.add(Var(f"{s}.{n}", "output", u, f"{s} journal: {d}", 0.0, group=self.g_if))
+                                 for n, u, d in zip(IM.NAMES, IM.UNITS, IM.DESCRIPTIONS)])
+                       for s in self.stations]
         self.finish_declaration()
         self.y = np.zeros(0)
         self.h_int = 1e-6
@@ -134,7 +140,9 @@ class RotorComponent(Component):
         sample(t, self.y, self.system.S, self.dy, self.bout, self.row)
         self.v[self.row_vrs] = self.row[self.row_cols]
 
-    def _step(self, t: float, h: float) -> None:
+    def _hold_inputs(self) -> None:
+        """Write the bearing inputs into the input-force bearings, linearised about the journals' current
+        position and velocity."""
         y = self.y
         n = self.system.n
         v = self.v
@@ -157,9 +165,18 @@ class RotorComponent(Component):
             p[C.C_HFX] = -u[0]
             p[C.C_HFY] = -u[1]
             p[C.C_HTZ] = 0.0
+
+    def _step(self, t: float, h: float) -> None:
+        y = self.y
+        self._hold_inputs()
         self.h_int = advance(y, t, h, self.h_int, self.system.S, self.atol, self.rtol, self.bout, self.stats,
                              self.work if self.use_rosw else None, "rotor")
         self._outputs(t + h)
 
-    def _refresh(self, group: int) -> None:  # no lazily computed outputs
-        pass
+    def _refresh(self, group: int) -> None:
+        # g_if: the interface signals at the current state, with the forces the bearings last reported
+        self._hold_inputs()
+        sig = np.zeros(IM.N_SIGNALS)
+        for b in range(len(self.stations)):
+            IM.station_interface(self.system, self.time, self.y, b, self.bout, sig)
+            self.v[self.if_vrs[b]] = sig

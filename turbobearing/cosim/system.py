@@ -6,7 +6,7 @@ from dataclasses import dataclass, field
 
 from turbobearing.errors import ParameterError
 
-METHODS = ("jacobi", "gauss-seidel", "implicit")
+METHODS = ("jacobi", "gauss-seidel", "implicit", "interface")
 
 
 @dataclass

@@ -1,0 +1,197 @@
+"""Interface coupling: the journal as its bearing sees the rotor over one communication step.
+
+Prescribing the journal motion to a bearing and handing its force back to the rotor (Jacobi,
+Gauss–Seidel, the linearised implicit coupling) cuts the stiffest loop of the system: journal, oil film
+and light ring. The journal velocity then jumps at every communication point, the bearing takes several
+steps and rejections to follow, and the rotor sees a force that lags (Jacobi) or a ring held still
+(implicit). The interface coupling instead integrates that loop inside the bearing, on a local model of
+the journal the rotor supplies at each communication point t_k (station b, coordinates r = (x, y)):
+
+    r̈ = a + ȧ (t − t_k) − L_K r − L_C ṙ + G F(t)
+
+* G = (M⁻¹)_bb, the rotor's inverse mass at the journal: the immediate response to the bearing force F;
+* L_K, L_C: the journal's own rows of M⁻¹(K + Ω²K_spin + Ω̇G_yro) and M⁻¹(C + ΩG_yro) (the shaft's
+  stiff restoring force on its own journal, which a prediction must not extrapolate: it is an 8–30 kHz
+  constraint mode of the reduced rotor);
+* a, ȧ: everything else (the rest of the rotor, unbalance, gravity, the other bearings' forces as the
+  rotor holds them), as the acceleration at t_k and its rate along the rotor's motion.
+
+The bearing returns the mean of its force over the step (impulse / h), which the rotor then holds over
+the same step (Gauss–Seidel, bearings first), so the momentum the journal exchanges is the same on both
+sides. The bearing's journal is set back to the rotor's at every communication point.
+
+This module holds both halves of that one model: ``JournalModel`` (the bearing's side: the compiled
+system of the bearing on its journal) and ``station_interface`` (the rotor's side: a, ȧ, G, L_K, L_C).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from turbobearing.bearings.interface import OUT_FX, OUT_FY
+from turbobearing.speed_profile import SpeedProfile
+from turbobearing.system import rhs as R
+from turbobearing.system.assembly import pack_system, state_scales
+
+# local coordinates: journal x, y; a clock (q = t − t_k, q̇ = 1) carrying ȧ through the stiffness
+# matrix; the journal impulse ∫F dt (its q̇), so the step-mean force is exact to the integrator's accuracy
+JX, JY, CLOCK, IMPX, IMPY = range(5)
+N_LOCAL = 5
+
+# names and units of the interface signals (rotor outputs "<station>.<name>", bearing inputs "<name>")
+ACCEL = ("interface.acceleration.x", "interface.acceleration.y")
+RATE = ("interface.acceleration_rate.x", "interface.acceleration_rate.y")
+_IJ = ("xx", "xy", "yx", "yy")
+COMPLIANCE = tuple(f"interface.compliance.{ij}" for ij in _IJ)
+SPRING = tuple(f"interface.spring.{ij}" for ij in _IJ)
+DASHPOT = tuple(f"interface.dashpot.{ij}" for ij in _IJ)
+NAMES = ACCEL + RATE + COMPLIANCE + SPRING + DASHPOT
+UNITS = ("m/s2",) * 2 + ("m/s3",) * 2 + ("1/kg",) * 4 + ("1/s2",) * 4 + ("1/s",) * 4
+DESCRIPTIONS = (
+    ("journal acceleration from all but this bearing's force and the journal's own spring and dashpot terms, x",
+     "journal acceleration from all but this bearing's force and the journal's own spring and dashpot terms, y",
+     "rate of interface.acceleration.x along the rotor's motion", "rate of interface.acceleration.y along the rotor's motion")
+    + tuple(f"rotor inverse mass at the journal, {ij} (journal acceleration per bearing force)" for ij in _IJ)
+    + tuple(f"journal acceleration per journal displacement, {ij} (rotor stiffness, spin softening, speed change)" for ij in _IJ)
+    + tuple(f"journal acceleration per journal velocity, {ij} (rotor damping and gyroscopics)" for ij in _IJ))
+N_SIGNALS = len(NAMES)
+I_ACC, I_RATE, I_G, I_LK, I_LC = 0, 2, 4, 8, 12
+
+
+class _Journal:
+    """The local model's 'rotor' for ``pack_system``: five coordinates, matrices written every step."""
+
+    n_dof = N_LOCAL
+
+    def __init__(self, node):
+        self.node = node
+        z = np.zeros((N_LOCAL, N_LOCAL))
+        self.M, self.K, self.C, self.G, self.K_spin = np.eye(N_LOCAL), z, z, z, z
+
+    def unbalance_force(self, *args):
+        return np.zeros(N_LOCAL)
+
+    def gravity_force(self, gravity):
+        return np.zeros(N_LOCAL)
+
+    def dof(self, node, name):
+        return {"x": JX, "y": JY}.get(name, -1) if node == self.node else -1
+
+
+class JournalModel:
+    """A bearing on the local journal model; ``S`` is the compiled system, ``y`` its state
+    [q (5), q̇ (5), φ, Ω, bearing states]."""
+
+    n = N_LOCAL
+
+    def __init__(self, bearing, gravity):
+        self.bearing = bearing
+        self.S, soff, ooff = pack_system(_Journal(bearing.node), [bearing], [], SpeedProfile.constant(0.0, 1.0), 0.0,
+                                         gravity)
+        self.A, self.Minv, self.V = self.S[0], self.S[1], self.S[2]
+        self.A[:] = 0.0
+        self.Minv[:] = 0.0
+        self.V[:] = 0.0
+        self.Minv[IMPX, JX] = 1.0  # the impulse's rate is the force on the journal
+        self.Minv[IMPY, JY] = 1.0
+        self.scal = self.S[R.S_SCAL]
+        self.ext = self.S[R.S_EXT]
+        self.s0 = int(soff[0])
+        self.y = np.zeros(int(soff[-1]))
+        self.bout = np.zeros(int(ooff[-1]))
+
+    def state_scales(self) -> np.ndarray:
+        """Journal as the rotor's (1 µm, 1 µm at 2 kHz); clock exact; impulse left to the force's accuracy."""
+        n = N_LOCAL
+        sc = np.ones(self.y.size)
+        sc[[JX, JY]] = 1e-6
+        sc[[n + JX, n + JY]] = 1e-6 * 2 * np.pi * 2000.0
+        sc[[CLOCK, n + CLOCK]] = 1e6
+        sc[[IMPX, IMPY, n + IMPX, n + IMPY]] = 1e6
+        sc[self.s0:] = state_scales(self.bearing)
+        return sc
+
+    def start_step(self, t, r, v, speed, signals, states):
+        """Set the model of the step from t: journal r, v from the rotor, the interface ``signals``
+        (``NAMES`` order), the shaft speed held, the bearing ``states``."""
+        n = N_LOCAL
+        y = self.y
+        y[:] = 0.0
+        y[JX], y[JY] = r
+        y[n + JX], y[n + JY] = v
+        y[n + CLOCK] = 1.0
+        y[2 * n + 1] = speed
+        y[self.s0:] = states
+        g = signals[I_G:I_G + 4].reshape(2, 2)
+        self.Minv[JX:JY + 1, JX:JY + 1] = g
+        self.A[0, JX:JY + 1, JX:JY + 1] = signals[I_LK:I_LK + 4].reshape(2, 2)
+        self.A[1, JX:JY + 1, JX:JY + 1] = signals[I_LC:I_LC + 4].reshape(2, 2)
+        self.A[0, JX:JY + 1, CLOCK] = -signals[I_RATE:I_RATE + 2]  # − L q_clock = + ȧ (t − t_k)
+        self.V[0, JX:JY + 1] = signals[I_ACC:I_ACC + 2]
+        self.scal[R.SC_W0] = speed
+        self.scal[R.SC_W1] = speed
+        self.ext[0, 8] = t
+
+    def mean_force(self, h) -> tuple[float, float]:
+        n = N_LOCAL
+        return self.y[n + IMPX] / h, self.y[n + IMPY] / h
+
+    def journal(self):
+        """(x, y, vx, vy) of the local journal."""
+        n = N_LOCAL
+        y = self.y
+        return y[JX], y[JY], y[n + JX], y[n + JY]
+
+
+RATE_STEP = 1e-9  # s: forward difference of a along the motion (unbalance turns by Ω·1e-9 rad)
+
+
+@njit(cache=True)
+def _rest(t, y, S, b, o, dy, bout, lk, lc):
+    """a of station b at (t, y), with lk, lc filled; dy is left holding the state derivative."""
+    A, Minv, bdof = S[0], S[1], S[3]
+    n = int(S[R.S_SCAL][R.SC_N])
+    R.rhs(t, y, S, dy, bout)
+    om = dy[2 * n]  # the angle's rate is the speed, prescribed or a state
+    omd = dy[2 * n + 1]
+    ix, iy = bdof[b, 0], bdof[b, 1]
+    f = (bout[o + OUT_FX], bout[o + OUT_FY])
+    a = np.zeros(2)
+    for i in range(2):
+        di = bdof[b, i]
+        s = dy[n + di]
+        for j in range(2):
+            dj = bdof[b, j]
+            lk[i, j] = A[0, di, dj] + om * om * A[3, di, dj] + omd * A[2, di, dj]
+            lc[i, j] = A[1, di, dj] + om * A[2, di, dj]
+            s += -Minv[di, dj] * f[j] + lk[i, j] * y[dj] + lc[i, j] * y[n + dj]
+        a[i] = s
+    return a
+
+
+@njit(cache=True)
+def _station(t, y, S, b, o, dy, y1, bout, out):
+    lk = np.zeros((2, 2))
+    lc = np.zeros((2, 2))
+    a = _rest(t, y, S, b, o, dy, bout, lk, lc)
+    for i in range(y.size):
+        y1[i] = y[i] + RATE_STEP * dy[i]
+    t1 = t + RATE_STEP
+    a1 = _rest(t1, y1, S, b, o, dy, bout, np.zeros((2, 2)), np.zeros((2, 2)))
+    Minv, bdof = S[1], S[3]
+    for i in range(2):
+        out[I_ACC + i] = a[i]
+        out[I_RATE + i] = (a1[i] - a[i]) / (t1 - t)
+        for j in range(2):
+            out[I_G + 2 * i + j] = Minv[bdof[b, i], bdof[b, j]]
+            out[I_LK + 2 * i + j] = lk[i, j]
+            out[I_LC + 2 * i + j] = lc[i, j]
+
+
+def station_interface(system, t, y, b, bout, out) -> None:
+    """Fill ``out`` (``NAMES`` order) for station b of the rotor ``system`` (an ``AssembledSystem`` with
+    external bearings, whose input-force bearings hold the forces of the step) at (t, y). ȧ is the
+    forward difference of a along the state derivative over ``RATE_STEP`` (the rotor is linear, so only
+    rounding and the unbalance's turning limit it)."""
+    _station(t, y, system.S, b, int(system.ooff[b]), np.empty_like(y), np.empty_like(y), bout, out)
