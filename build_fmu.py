@@ -2,6 +2,7 @@
 
     python build_fmu.py [--out dist] [--model tc-ffrb] [--only BeamRotor] [--no-validate]
                         [--container 2|3 [--coupling jacobi|gauss-seidel] [--step S]]
+    python build_fmu.py --variables FloatingRingBearing|BeamRotor [--model tc-ffrb]   (fmu_src/README.md)
 
 Writes ``<out>/FloatingRingBearing.fmu``, ``<out>/BeamRotor.fmu`` and ``<out>/TurbochargerSystem.fmu``; ``--container N`` (repeatable) also
 ``<out>/<model>_container_fmi<N>.fmu``, one FMU of the whole system made with fmu-manipulation-toolbox
@@ -259,6 +260,24 @@ def build_container(out, model="tc-ffrb", fmi=2, step=1e-5, coupling="jacobi", c
     return path
 
 
+def variable_table(name: str, model="tc-ffrb") -> str:
+    """The markdown table of FMU ``name``'s variables (fmu_src/README.md) for MODEL, from its component."""
+    import importlib
+
+    sys.path.insert(0, str(HERE))
+    from turbobearing.model.loader import read_model_text
+
+    text, _ = read_model_text(model)
+    cls = getattr(importlib.import_module(f"fmu_src.{FMUS[name]}"), name)
+    comp = cls.__new__(cls).make_component(text)  # the component alone: no FMI instance needed
+    rows = ["| variable | causality | unit | start | description |", "|---|---|---|---|---|"]
+    for v in comp.vars:
+        causality = v.causality + (" (required)" if v.required else "")
+        start = "" if v.causality == "output" else f"{v.start:g}"
+        rows.append(f"| `{v.name}` | {causality} | {v.unit} | {start} | {v.description} |")
+    return "\n".join(rows) + "\n"
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--out", default="dist", help="output folder (default: dist)")
@@ -271,7 +290,11 @@ def main(argv=None):
     ap.add_argument("--coupling", default="jacobi", choices=("jacobi", "gauss-seidel"),
                     help="coupling inside the container (default: jacobi)")
     ap.add_argument("--step", type=float, default=1e-5, help="communication step of the container in s (default: 1e-5)")
+    ap.add_argument("--variables", choices=list(FMUS), help="print the variable table of this FMU (markdown) and stop")
     a = ap.parse_args(argv)
+    if a.variables:
+        print(variable_table(a.variables, a.model), end="")
+        return
     if a.container and a.only:
         ap.error("--container needs both FMUs: leave out --only")
     for p in build_all(a.out, a.model, a.only, not a.no_validate, a.keep_stage):

@@ -1,6 +1,7 @@
 """Co-simulation against the monolithic model: error per coupling and communication step, cost per step.
 
     python benchmarks/bench_cosim.py [--fmus DIR] [--speed RPM] [--duration S] [--runup S] [--system-runup S]
+                                     [--runup-accuracy S] [--methods M,...] [--steps H,...]
 
 1. Constant speed (default 20 krpm, 20 ms): for each coupling (jacobi, gauss-seidel, implicit) and
    communication step, the largest deviation of the compressor-nose displacement from the monolithic
@@ -8,7 +9,10 @@
    the nose motion; a run whose component refuses a step (journal outside the clearance) is unstable.
 2. Run-up wall time, co-simulation (FMI and in process) against the monolithic run-up, measured here,
    and where the microseconds of a communication step go.
-3. The whole default run-up with TurbochargerSystem.fmu (the monolithic model as one FMU) stepped by the
+3. ``--runup-accuracy S``: the first S s of the default run-up co-simulated with the interface coupling
+   (in process) against the monolithic run: nose peak-to-peak, ring speed and the strongest
+   sub-synchronous frequency per 50 ms window, wall-time ratio.
+4. The whole default run-up with TurbochargerSystem.fmu (the monolithic model as one FMU) stepped by the
    master through FMI at 100 µs, against the monolithic run: wall-time ratio and nose p2p per 0.1 s.
 """
 
@@ -72,6 +76,10 @@ def main(argv=None):
     ap.add_argument("--duration", type=float, default=0.02)
     ap.add_argument("--runup", type=float, default=0.08, help="run-up duration for the timing (s)")
     ap.add_argument("--steps", default="2.5e-6,5e-6,1e-5,2e-5,4e-5")
+    ap.add_argument("--methods", default="jacobi,gauss-seidel,implicit,interface")
+    ap.add_argument("--runup-accuracy", type=float, default=0.0,
+                    help="run-up duration (s) co-simulated with the interface coupling against the monolithic run (0: skip)")
+    ap.add_argument("--runup-steps", default="2e-5,4e-5", help="communication steps of --runup-accuracy")
     ap.add_argument("--system-runup", type=float, default=5.0,
                     help="run-up duration (s) for TurbochargerSystem.fmu against the monolithic model (0: skip)")
     a = ap.parse_args(argv)
@@ -86,7 +94,7 @@ def main(argv=None):
     print(f"## accuracy at {a.speed:.0f} rpm, {a.duration * 1e3:.0f} ms (in process; reference rosw rtol 1e-6)")
     print("| coupling | step (s) | nose max err | ring speed max err | f nose (Hz) | f ref (Hz) | us/step |")
     print("|---|---|---|---|---|---|---|")
-    for method in ("jacobi", "gauss-seidel", "implicit"):
+    for method in a.methods.split(","):
         for h in [float(s) for s in a.steps.split(",")]:
             try:
                 rec = cosimulate(model, fmus, a.duration, h, method, op, inprocess=True)
@@ -105,17 +113,62 @@ def main(argv=None):
     t_mono = time.perf_counter() - t0
     print(f"\n## run-up 20 krpm -> (5 s programme), first {a.runup:g} s")
     print(f"monolithic: {t_mono:.2f} s wall, {mono.stats['steps']} steps, {mono.stats['wall_per_step_us']:.0f} us/step")
-    for inproc in (False, True):
-        for h in (1e-5, 2e-5):
-            t0 = time.perf_counter()
-            rec = cosimulate(model, fmus, a.runup, h, "implicit", None, inprocess=inproc, record_every=10)
+    for inproc, method, h in ((False, "implicit", 1e-5), (True, "implicit", 1e-5), (False, "interface", 2e-5),
+                              (True, "interface", 2e-5), (False, "interface", 4e-5), (True, "interface", 4e-5)):
+        if True:
+            rec = cosimulate(model, fmus, a.runup, h, method, None, inprocess=inproc, record_every=10)
             wall = time.perf_counter() - t0
             s = rec.stats
             parts = ", ".join(f"{k[3:]} {v:.0f}" for k, v in s.items() if k.startswith("us_") and k != "us_per_step")
-            print(f"co-sim {'in-process' if inproc else 'FMI'} h={h:g}: {s['wall_s']:.2f} s stepping "
+            print(f"co-sim {method} {'in-process' if inproc else 'FMI'} h={h:g}: {s['wall_s']:.2f} s stepping "
                   f"(+{s['init_s']:.1f} s start), ratio {s['wall_s'] / t_mono:.1f}x; {s['us_per_step']:.0f} us/step ({parts})")
+    if a.runup_accuracy > 0:
+        runup_accuracy(model, fmus, a.runup_accuracy, [float(h) for h in a.runup_steps.split(",")])
     if a.system_runup > 0:
         system_fmu_runup(model, fmus, a.system_runup, 1e-4)
+
+
+def window_metrics(rec, window=0.05):
+    """Per window of the run-up: nose p2p (m), mean turbine ring speed (rad/s), strongest sub-synchronous
+    frequency of the nose (Hz, NaN where none)."""
+    from turbobearing.post.subsync import subsynchronous
+
+    t = rec.time
+    x, y = rec["outputs/compressor_nose/x"], rec["outputs/compressor_nose/y"]
+    k = np.floor(t / window).astype(int)
+    k[-1] = k[-2]
+    n = k.max()
+    p2p = np.array([2 * np.hypot(np.ptp(x[k == i]) / 2, np.ptp(y[k == i]) / 2) for i in range(n)])
+    ring = np.array([rec[RING][k == i].mean() for i in range(n)])
+    sub = subsynchronous(t, rec["rotor/angle"], rec["rotor/speed"], x, y, duration=window, overlap=0.0)
+    f = np.abs(sub.peak_frequency_hz[:, 0])
+    m = min(n, f.size)
+    return p2p[:m], ring[:m], f[:m]
+
+
+def runup_accuracy(model, fmus, duration, steps):
+    sysm = AssembledSystem(model)
+    simulate(sysm, 0.002)  # warm
+    t0 = time.perf_counter()
+    mono = simulate(sysm, duration, sample_rate=50e3)
+    t_mono = time.perf_counter() - t0
+    pm, rm, fm = window_metrics(mono)
+    print(f"\n## run-up, first {duration:g} s, interface coupling in process against the monolithic run "
+          f"({t_mono:.1f} s); deviations per 50 ms window: median / largest")
+    print("| step | wall (s) | ratio | nose p2p | ring speed | strongest sub-synchronous frequency |")
+    print("|---|---|---|---|---|---|")
+    for h in steps:
+        rec = cosimulate(model, fmus, duration, h, "interface", None, inprocess=True, record_every=max(1, int(round(2e-5 / h))))
+        pc, rc, fc = window_metrics(rec)
+        m = min(pc.size, pm.size)
+        dp = np.abs(pc[:m] / pm[:m] - 1)
+        dr = np.abs(rc[:m] / rm[:m] - 1)
+        both = np.isfinite(fc[:m]) & np.isfinite(fm[:m])
+        df = np.abs(fc[:m][both] / fm[:m][both] - 1)
+        s = rec.stats
+        print(f"| {h * 1e6:g} us | {s['wall_s']:.1f} | {s['wall_s'] / t_mono:.1f}x | {np.median(dp):.2%} / {dp.max():.2%} | "
+              f"{np.median(dr):.1e} / {dr.max():.1e} | {np.median(df):.2%} / {df.max():.2%} ({both.sum()} of {m} windows) |",
+              flush=True)
 
 
 def system_fmu_runup(model, fmus, duration, step):

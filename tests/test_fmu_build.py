@@ -171,3 +171,11 @@ def test_fmu_state_rollback_and_serialisation_are_exact(fmus):
     f.freeFMUstate(state)
     f.terminate()
     f.freeInstance()
+
+
+@pytest.mark.parametrize("name", ["FloatingRingBearing", "BeamRotor"])
+def test_fmu_readme_lists_the_variables_as_built(name):
+    # the table is generated (python build_fmu.py --variables NAME); a variable added without it fails here
+    import build_fmu
+    readme = (REPO / "fmu_src" / "README.md").read_text(encoding="utf-8")
+    assert build_fmu.variable_table(name) in readme

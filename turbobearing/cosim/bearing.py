@@ -206,8 +206,7 @@ class BearingComponent(Component):
         """The step on the rotor's local journal model (``interface_model``): journal, ring and films
         integrated together; the mean force over the step is the output the rotor holds."""
         jm = self.jm
-        jm.start_step(t, kin[0:2], kin[2:4], kin[4], signals, self.y[2:])
-        jm.ext[0, 4:8] = kin[5:9]
+        jm.start_step(t, kin, signals, self.y[2:])
         self.h_if = advance(jm.y, t, h, self.h_if, jm.S, self.atol_if, self.rtol, jm.bout, self.stats, self.work_if,
                             "bearing", "; the ring may be in hard contact")
         self.y[2:] = jm.y[jm.s0:]

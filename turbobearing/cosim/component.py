@@ -113,13 +113,13 @@ class Component:
 
     # ------------------------------------------------------------------ host access
     def set(self, vrs, values) -> None:
-        v = self.v
-        any_input = False
-        for i, x in zip(vrs, values):
-            v[i] = x
-            self.was_set[i] = True
-            if self.is_input[i]:
-                any_input = True
+        vrs = np.asarray(vrs, dtype=np.int64)
+        self.write(vrs, values, bool(self.is_input[vrs].any()))
+
+    def write(self, vrs: np.ndarray, values, any_input: bool) -> None:
+        """``set`` with the value references as an array and whether one of them is an input known."""
+        self.v[vrs] = values
+        self.was_set[vrs] = True
         if any_input:
             self._inputs_changed()
 
@@ -128,16 +128,23 @@ class Component:
             self.stale[g] = True
 
     def get(self, vrs) -> list[float]:
+        vrs = np.asarray(vrs, dtype=np.int64)
+        return self.read(vrs, self.groups_of(vrs)).tolist()
+
+    def groups_of(self, vrs: np.ndarray) -> tuple[int, ...]:
+        """The lazily refreshed output groups among ``vrs`` (a reader computes them once)."""
+        return tuple(int(g) for g in np.unique(self.group_of[vrs]) if g >= 0)
+
+    def read(self, vrs: np.ndarray, groups: tuple[int, ...]) -> np.ndarray:
+        """Values of ``vrs`` (``groups``: their ``groups_of``), stale groups refreshed first."""
         if not self.initialized and self.in_init and self.outputs_in_init:
             self._build_in_init()
-        if self.initialized and True in self.stale:
-            for i in vrs:
-                g = self.group_of[i]
-                if g >= 0 and self.stale[g]:
-                    self._refresh(int(g))
+        if self.initialized:
+            for g in groups:
+                if self.stale[g]:
+                    self._refresh(g)
                     self.stale[g] = False
-        v = self.v
-        return [float(v[i]) for i in vrs]
+        return self.v[vrs]
 
     # ------------------------------------------------------------------ lifecycle
     def check_parameters(self) -> None:

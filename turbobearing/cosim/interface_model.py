@@ -7,14 +7,17 @@ steps and rejections to follow, and the rotor sees a force that lags (Jacobi) or
 (implicit). The interface coupling instead integrates that loop inside the bearing, on a local model of
 the journal the rotor supplies at each communication point t_k (station b, coordinates r = (x, y)):
 
-    r̈ = a + ȧ (t − t_k) − L_K r − L_C ṙ + G F(t)
+    r̈ = a(t) − L_K r − L_C ṙ + G F(t),    a(t) = a_k + ȧ_k τ + ½ c τ²,  τ = t − t_k
 
 * G = (M⁻¹)_bb, the rotor's inverse mass at the journal: the immediate response to the bearing force F;
 * L_K, L_C: the journal's own rows of M⁻¹(K + Ω²K_spin + Ω̇G_yro) and M⁻¹(C + ΩG_yro) (the shaft's
   stiff restoring force on its own journal, which a prediction must not extrapolate: it is an 8–30 kHz
   constraint mode of the reduced rotor);
-* a, ȧ: everything else (the rest of the rotor, unbalance, gravity, the other bearings' forces as the
-  rotor holds them), as the acceleration at t_k and its rate along the rotor's motion.
+* a: everything else (the rest of the rotor, unbalance, gravity, the other bearings' forces as the
+  rotor holds them), given as its value a_k and rate ȧ_k at t_k and its value a_H at t_k + H predicted by
+  the rotor over its last step size H with the forces held (c from a_H; c = 0 before the first step).
+  The prediction integrates the rotor's stiff modes rather than extrapolating them: a quadratic
+  extrapolation from derivatives at t_k alone is unstable at 40 µs.
 
 The bearing returns the mean of its force over the step (impulse / h), which the rotor then holds over
 the same step (Gauss–Seidel, bearings first), so the momentum the journal exchanges is the same on both
@@ -34,29 +37,35 @@ from turbobearing.speed_profile import SpeedProfile
 from turbobearing.system import rhs as R
 from turbobearing.system.assembly import pack_system, state_scales
 
-# local coordinates: journal x, y; a clock (q = t − t_k, q̇ = 1) carrying ȧ through the stiffness
-# matrix; the journal impulse ∫F dt (its q̇), so the step-mean force is exact to the integrator's accuracy
-JX, JY, CLOCK, IMPX, IMPY = range(5)
-N_LOCAL = 5
+# local coordinates: journal x, y; two clocks (q = τ with q̇ = 1, and q = τ²/2 with q̈ = 1) carrying
+# ȧ_k and c through the stiffness matrix; the journal impulse ∫F dt (its q̇), so the step-mean force is
+# exact to the integrator's accuracy
+JX, JY, CLOCK, CLOCK2, IMPX, IMPY = range(6)
+N_LOCAL = 6
 
 # names and units of the interface signals (rotor outputs "<station>.<name>", bearing inputs "<name>")
 ACCEL = ("interface.acceleration.x", "interface.acceleration.y")
 RATE = ("interface.acceleration_rate.x", "interface.acceleration_rate.y")
+ACCEL_END = ("interface.acceleration_end.x", "interface.acceleration_end.y")
+HORIZON = ("interface.horizon",)
 _IJ = ("xx", "xy", "yx", "yy")
 COMPLIANCE = tuple(f"interface.compliance.{ij}" for ij in _IJ)
 SPRING = tuple(f"interface.spring.{ij}" for ij in _IJ)
 DASHPOT = tuple(f"interface.dashpot.{ij}" for ij in _IJ)
-NAMES = ACCEL + RATE + COMPLIANCE + SPRING + DASHPOT
-UNITS = ("m/s2",) * 2 + ("m/s3",) * 2 + ("1/kg",) * 4 + ("1/s2",) * 4 + ("1/s",) * 4
+NAMES = ACCEL + RATE + ACCEL_END + HORIZON + COMPLIANCE + SPRING + DASHPOT
+UNITS = ("m/s2",) * 2 + ("m/s3",) * 2 + ("m/s2",) * 2 + ("s",) + ("1/kg",) * 4 + ("1/s2",) * 4 + ("1/s",) * 4
 DESCRIPTIONS = (
     ("journal acceleration from all but this bearing's force and the journal's own spring and dashpot terms, x",
      "journal acceleration from all but this bearing's force and the journal's own spring and dashpot terms, y",
-     "rate of interface.acceleration.x along the rotor's motion", "rate of interface.acceleration.y along the rotor's motion")
+     "rate of interface.acceleration.x along the rotor's motion", "rate of interface.acceleration.y along the rotor's motion",
+     "interface.acceleration.x predicted at interface.horizon ahead, forces held",
+     "interface.acceleration.y predicted at interface.horizon ahead, forces held",
+     "time ahead of the prediction (the rotor's last communication step; 0: none)")
     + tuple(f"rotor inverse mass at the journal, {ij} (journal acceleration per bearing force)" for ij in _IJ)
     + tuple(f"journal acceleration per journal displacement, {ij} (rotor stiffness, spin softening, speed change)" for ij in _IJ)
     + tuple(f"journal acceleration per journal velocity, {ij} (rotor damping and gyroscopics)" for ij in _IJ))
 N_SIGNALS = len(NAMES)
-I_ACC, I_RATE, I_G, I_LK, I_LC = 0, 2, 4, 8, 12
+I_ACC, I_RATE, I_END, I_HOR, I_G, I_LK, I_LC = 0, 2, 4, 6, 7, 11, 15
 
 
 class _Journal:
@@ -95,6 +104,7 @@ class JournalModel:
         self.V[:] = 0.0
         self.Minv[IMPX, JX] = 1.0  # the impulse's rate is the force on the journal
         self.Minv[IMPY, JY] = 1.0
+        self.V[0, CLOCK2] = 1.0
         self.scal = self.S[R.S_SCAL]
         self.ext = self.S[R.S_EXT]
         self.s0 = int(soff[0])
@@ -107,31 +117,16 @@ class JournalModel:
         sc = np.ones(self.y.size)
         sc[[JX, JY]] = 1e-6
         sc[[n + JX, n + JY]] = 1e-6 * 2 * np.pi * 2000.0
-        sc[[CLOCK, n + CLOCK]] = 1e6
+        sc[[CLOCK, n + CLOCK, CLOCK2, n + CLOCK2]] = 1e6
         sc[[IMPX, IMPY, n + IMPX, n + IMPY]] = 1e6
         sc[self.s0:] = state_scales(self.bearing)
         return sc
 
-    def start_step(self, t, r, v, speed, signals, states):
-        """Set the model of the step from t: journal r, v from the rotor, the interface ``signals``
-        (``NAMES`` order), the shaft speed held, the bearing ``states``."""
-        n = N_LOCAL
-        y = self.y
-        y[:] = 0.0
-        y[JX], y[JY] = r
-        y[n + JX], y[n + JY] = v
-        y[n + CLOCK] = 1.0
-        y[2 * n + 1] = speed
-        y[self.s0:] = states
-        g = signals[I_G:I_G + 4].reshape(2, 2)
-        self.Minv[JX:JY + 1, JX:JY + 1] = g
-        self.A[0, JX:JY + 1, JX:JY + 1] = signals[I_LK:I_LK + 4].reshape(2, 2)
-        self.A[1, JX:JY + 1, JX:JY + 1] = signals[I_LC:I_LC + 4].reshape(2, 2)
-        self.A[0, JX:JY + 1, CLOCK] = -signals[I_RATE:I_RATE + 2]  # − L q_clock = + ȧ (t − t_k)
-        self.V[0, JX:JY + 1] = signals[I_ACC:I_ACC + 2]
-        self.scal[R.SC_W0] = speed
-        self.scal[R.SC_W1] = speed
-        self.ext[0, 8] = t
+    def start_step(self, t, kin, signals, states):
+        """Set the model of the step from t: journal and housing kinematics ``kin`` (``KIN_NAMES``) from
+        the rotor and the host, the shaft speed held, the interface ``signals`` (``NAMES`` order), the
+        bearing ``states``."""
+        _start_step(self.S, self.y, self.s0, t, kin, signals, states)
 
     def mean_force(self, h) -> tuple[float, float]:
         n = N_LOCAL
@@ -189,9 +184,47 @@ def _station(t, y, S, b, o, dy, y1, bout, out):
             out[I_LC + 2 * i + j] = lc[i, j]
 
 
-def station_interface(system, t, y, b, bout, out) -> None:
+@njit(cache=True)
+def _start_step(S, y, s0, t, kin, sig, states):
+    A, Minv, V, scal, ext = S[0], S[1], S[2], S[R.S_SCAL], S[R.S_EXT]
+    n = N_LOCAL
+    y[:] = 0.0
+    y[JX], y[JY], y[n + JX], y[n + JY] = kin[0], kin[1], kin[2], kin[3]
+    y[n + CLOCK] = 1.0
+    y[2 * n + 1] = kin[4]
+    y[s0:] = states
+    hor = sig[I_HOR]
+    for i in range(2):
+        a = sig[I_ACC + i]
+        rate = sig[I_RATE + i]
+        c = 2.0 * (sig[I_END + i] - a - rate * hor) / (hor * hor) if hor > 0.0 else 0.0
+        for j in range(2):
+            Minv[JX + i, JX + j] = sig[I_G + 2 * i + j]
+            A[0, JX + i, JX + j] = sig[I_LK + 2 * i + j]
+            A[1, JX + i, JX + j] = sig[I_LC + 2 * i + j]
+        A[0, JX + i, CLOCK] = -rate  # − L q_clock = + ȧ τ
+        A[0, JX + i, CLOCK2] = -c  # + c τ²/2
+        V[0, JX + i] = a
+    V[0, CLOCK2] = 1.0
+    scal[R.SC_W0] = kin[4]
+    scal[R.SC_W1] = kin[4]
+    for i in range(4):
+        ext[0, 4 + i] = kin[5 + i]
+    ext[0, 8] = t
+
+
+def station_interface(system, t, y, b, bout, out, horizon=0.0, y_end=None) -> None:
     """Fill ``out`` (``NAMES`` order) for station b of the rotor ``system`` (an ``AssembledSystem`` with
-    external bearings, whose input-force bearings hold the forces of the step) at (t, y). ȧ is the
-    forward difference of a along the state derivative over ``RATE_STEP`` (the rotor is linear, so only
-    rounding and the unbalance's turning limit it)."""
-    _station(t, y, system.S, b, int(system.ooff[b]), np.empty_like(y), np.empty_like(y), bout, out)
+    external bearings, whose input-force bearings hold the forces of the step) at (t, y); ``y_end`` is
+    the state predicted at t + ``horizon`` (None: no prediction). ȧ is the forward difference of a along
+    the state derivative over ``RATE_STEP`` (the rotor is linear, so only rounding and the unbalance's
+    turning limit it)."""
+    dy, y1 = np.empty_like(y), np.empty_like(y)
+    o = int(system.ooff[b])
+    _station(t, y, system.S, b, o, dy, y1, bout, out)
+    if y_end is None or not horizon > 0.0:
+        out[I_END:I_END + 2] = out[I_ACC:I_ACC + 2]
+        out[I_HOR] = 0.0
+    else:
+        out[I_END:I_END + 2] = _rest(t + horizon, y_end, system.S, b, o, dy, bout, np.zeros((2, 2)), np.zeros((2, 2)))
+        out[I_HOR] = horizon

@@ -16,6 +16,8 @@ import shutil
 import zipfile
 from pathlib import Path
 
+import numpy as np
+
 from turbobearing.cosim.pythonfmu_exit import guard_pythonfmu_exit
 from turbobearing.errors import TurbobearingError
 
@@ -264,15 +266,19 @@ class InprocSlave:
         self._guard("exitInitializationMode", self.c.initialize, self.c.time)
 
     def reader(self, vrs, buf):
-        get, vrs = self.c.get, list(vrs)
+        c = self.c
+        vrs = np.asarray(vrs, dtype=np.int64)
+        groups = c.groups_of(vrs)
 
         def read():
-            buf[:] = get(vrs)
+            buf[:] = c.read(vrs, groups)
         return read
 
     def writer(self, vrs, buf):
-        set_, vrs = self.c.set, list(vrs)
-        return lambda: set_(vrs, buf)
+        c = self.c
+        vrs = np.asarray(vrs, dtype=np.int64)
+        any_input = bool(c.is_input[vrs].any())
+        return lambda: c.write(vrs, buf, any_input)
 
     def do_step(self, t, h):
         self.time = t
