@@ -76,7 +76,7 @@ def main(argv=None):
     ap.add_argument("--duration", type=float, default=0.02)
     ap.add_argument("--runup", type=float, default=0.08, help="run-up duration for the timing (s)")
     ap.add_argument("--steps", default="2.5e-6,5e-6,1e-5,2e-5,4e-5")
-    ap.add_argument("--methods", default="jacobi,gauss-seidel,implicit,interface")
+    ap.add_argument("--methods", default="jacobi,gauss-seidel,implicit,interface", help="couplings of part 1 ('': skip)")
     ap.add_argument("--runup-accuracy", type=float, default=0.0,
                     help="run-up duration (s) co-simulated with the interface coupling against the monolithic run (0: skip)")
     ap.add_argument("--runup-steps", default="2e-5,4e-5", help="communication steps of --runup-accuracy")
@@ -94,7 +94,7 @@ def main(argv=None):
     print(f"## accuracy at {a.speed:.0f} rpm, {a.duration * 1e3:.0f} ms (in process; reference rosw rtol 1e-6)")
     print("| coupling | step (s) | nose max err | ring speed max err | f nose (Hz) | f ref (Hz) | us/step |")
     print("|---|---|---|---|---|---|---|")
-    for method in a.methods.split(","):
+    for method in filter(None, a.methods.split(",")):
         for h in [float(s) for s in a.steps.split(",")]:
             try:
                 rec = cosimulate(model, fmus, a.duration, h, method, op, inprocess=True)
@@ -104,24 +104,20 @@ def main(argv=None):
             except CosimError as e:
                 print(f"| {method} | {h:g} | unstable: {str(e).splitlines()[-1].strip()[:90]} | | | | |", flush=True)
     # run-up timing: monolithic vs co-simulation over the same run-up segment
-    p = model.operation
-    seg = dataclasses.replace(p, duration=p.duration)
-    sysm = AssembledSystem(model, seg)
+    sysm = AssembledSystem(model)
     simulate(sysm, 0.002)  # warm
     t0 = time.perf_counter()
     mono = simulate(sysm, a.runup)
     t_mono = time.perf_counter() - t0
     print(f"\n## run-up 20 krpm -> (5 s programme), first {a.runup:g} s")
     print(f"monolithic: {t_mono:.2f} s wall, {mono.stats['steps']} steps, {mono.stats['wall_per_step_us']:.0f} us/step")
-    for inproc, method, h in ((False, "implicit", 1e-5), (True, "implicit", 1e-5), (False, "interface", 2e-5),
-                              (True, "interface", 2e-5), (False, "interface", 4e-5), (True, "interface", 4e-5)):
-        if True:
-            rec = cosimulate(model, fmus, a.runup, h, method, None, inprocess=inproc, record_every=10)
-            wall = time.perf_counter() - t0
-            s = rec.stats
-            parts = ", ".join(f"{k[3:]} {v:.0f}" for k, v in s.items() if k.startswith("us_") and k != "us_per_step")
-            print(f"co-sim {method} {'in-process' if inproc else 'FMI'} h={h:g}: {s['wall_s']:.2f} s stepping "
-                  f"(+{s['init_s']:.1f} s start), ratio {s['wall_s'] / t_mono:.1f}x; {s['us_per_step']:.0f} us/step ({parts})")
+    for inproc, method, h in ((False, "implicit", 1e-5), (True, "implicit", 1e-5), (False, "interface", 1e-5),
+                              (True, "interface", 1e-5), (False, "interface", 2e-5), (True, "interface", 2e-5)):
+        rec = cosimulate(model, fmus, a.runup, h, method, None, inprocess=inproc, record_every=10)
+        s = rec.stats
+        parts = ", ".join(f"{k[3:]} {v:.0f}" for k, v in s.items() if k.startswith("us_") and k != "us_per_step")
+        print(f"co-sim {method} {'in-process' if inproc else 'FMI'} h={h:g}: {s['wall_s']:.2f} s stepping "
+              f"(+{s['init_s']:.1f} s start), ratio {s['wall_s'] / t_mono:.1f}x; {s['us_per_step']:.0f} us/step ({parts})")
     if a.runup_accuracy > 0:
         runup_accuracy(model, fmus, a.runup_accuracy, [float(h) for h in a.runup_steps.split(",")])
     if a.system_runup > 0:

@@ -98,7 +98,8 @@ def test_sequential_container_equals_our_gauss_seidel(tmp_path, ours):
 
 
 def test_container_refuses_what_it_cannot_do(tmp_path):
-    with pytest.raises(ParameterError, match="implicit coupling needs"):
-        make_container(_system("implicit"), tmp_path / "x.fmu")
+    for method in ("implicit", "interface"):
+        with pytest.raises(ParameterError, match="implicit and interface couplings need"):
+            make_container(_system(method), tmp_path / "x.fmu")
     with pytest.raises(ParameterError, match="FMI 2 or FMI 3"):
         make_container(_system("jacobi"), tmp_path / "x.fmu", fmi=1)

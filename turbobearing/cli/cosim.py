@@ -27,8 +27,9 @@ def register(subparsers) -> None:
     p.add_argument("--to", dest="to_rpm", type=float, default=None, help="end speed in rpm (default: the model's)")
     p.add_argument("--duration", type=float, default=None, help="run-up time in s (default: the model's)")
     p.add_argument("--out", required=True, help="output folder")
-    p.add_argument("--coupling", choices=METHODS, default="implicit",
-                   help="communication step method (default implicit: stabilised by the bearings' linearised coefficients)")
+    p.add_argument("--coupling", choices=METHODS, default="interface",
+                   help="communication step method (default interface: each bearing integrates its journal on the "
+                   "rotor's local journal model and hands the rotor the step's mean force)")
     p.add_argument("--step", type=float, default=1e-5, help="communication step in s (default 1e-5)")
     p.add_argument("--fmus", default=None, help="folder holding BeamRotor.fmu and FloatingRingBearing.fmu built for MODEL")
     p.add_argument("--inprocess", action="store_true", help="call the FMUs' components directly (no FMI calls; faster)")

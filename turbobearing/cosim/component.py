@@ -90,6 +90,7 @@ class Component:
         """Allocate the value array once all variables are declared."""
         self.v = np.array(self._starts, dtype=np.float64)
         self.was_set = np.zeros(len(self.vars), dtype=bool)
+        self._access_cache = {}
         self.group_of = np.array([x.group for x in self.vars], dtype=np.int64)
         self.is_input = np.array([x.causality == "input" for x in self.vars])
         self.required_inputs = np.array([i for i, x in enumerate(self.vars) if x.causality == "input" and x.required],
@@ -113,8 +114,20 @@ class Component:
 
     # ------------------------------------------------------------------ host access
     def set(self, vrs, values) -> None:
-        vrs = np.asarray(vrs, dtype=np.int64)
-        self.write(vrs, values, bool(self.is_input[vrs].any()))
+        vrs, _, any_input = self._access(vrs)
+        self.write(vrs, values, any_input)
+
+    def _access(self, vrs):
+        """(vrs as an array, their lazily refreshed groups, whether one is an input), kept per list of
+        value references: an FMI host asks for the same lists every communication step."""
+        key = tuple(vrs)
+        hit = self._access_cache.get(key)
+        if hit is None:
+            if len(self._access_cache) > 256:  # a host that asks for ever new lists
+                self._access_cache.clear()
+            arr = np.asarray(key, dtype=np.int64)
+            hit = self._access_cache[key] = (arr, self.groups_of(arr), bool(self.is_input[arr].any()))
+        return hit
 
     def write(self, vrs: np.ndarray, values, any_input: bool) -> None:
         """``set`` with the value references as an array and whether one of them is an input known."""
@@ -128,8 +141,8 @@ class Component:
             self.stale[g] = True
 
     def get(self, vrs) -> list[float]:
-        vrs = np.asarray(vrs, dtype=np.int64)
-        return self.read(vrs, self.groups_of(vrs)).tolist()
+        arr, groups, _ = self._access(vrs)
+        return self.read(arr, groups).tolist()
 
     def groups_of(self, vrs: np.ndarray) -> tuple[int, ...]:
         """The lazily refreshed output groups among ``vrs`` (a reader computes them once)."""

@@ -75,8 +75,10 @@ def wiring(system: System, method: str | None = None, coefficients: bool = False
 
     method = (method or system.method).lower()
     if method not in CONTAINER_METHODS:
+        # interface: the bearings step first, and the toolbox's sequential mode hands an FMU no outputs of
+        # the FMUs after it before its first step (the bearings would start from shaft speed 0; measured)
         raise ParameterError(f"an FMU container couples by {' or '.join(CONTAINER_METHODS)}, not {method!r} "
-                             "(the implicit coupling needs turbobearing.cosim.Master)")
+                             "(the implicit and interface couplings need turbobearing.cosim.Master)")
     if system.step is None:
         raise ParameterError("the system has no communication step (System.step): the container needs one")
     step = float(system.step)

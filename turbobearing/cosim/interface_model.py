@@ -104,7 +104,6 @@ class JournalModel:
         self.V[:] = 0.0
         self.Minv[IMPX, JX] = 1.0  # the impulse's rate is the force on the journal
         self.Minv[IMPY, JY] = 1.0
-        self.V[0, CLOCK2] = 1.0
         self.scal = self.S[R.S_SCAL]
         self.ext = self.S[R.S_EXT]
         self.s0 = int(soff[0])

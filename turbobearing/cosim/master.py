@@ -1,7 +1,7 @@
 """A small fixed-step co-simulation master on FMPy (or on the components in process).
 
     system = System.from_ssd("tc.ssd")               # or cosim.model_system.system_for_model(...)
-    with Master(system, step=1e-5, method="implicit") as m:
+    with Master(system, step=1e-5, method="interface") as m:
         t, data = m.run(0.05, record=["rotor.compressor_nose.x", "turbine.ring.speed"])
 
 Communication step methods:
@@ -161,9 +161,13 @@ class Master:
         p = self.profile
         if self.method in ("gauss-seidel", "interface"):
             for n in self.order:
+                if p:
+                    t1 = _time.perf_counter()
                 for l in self.links_into[n]:
                     l.read()
                     l.write()
+                if p:
+                    p["exchange"] += _time.perf_counter() - t1
                 self._do_step(n, t, h)
             return
         if p:

@@ -24,7 +24,7 @@ COEFS = ("stiffness.xx", "stiffness.xy", "stiffness.yx", "stiffness.yy",
          "damping.xx", "damping.xy", "damping.yx", "damping.yy")
 
 
-def system_for_model(model, fmu_dir, step=1e-5, method="implicit", operation=None) -> System:
+def system_for_model(model, fmu_dir, step=1e-5, method="interface", operation=None) -> System:
     """``model``: a SystemModel; ``operation``: rotor start values overriding the speed programme
     (e.g. {"operation.from_rpm": 60000.0, ...})."""
     fmu_dir = Path(fmu_dir)

@@ -25,7 +25,7 @@ def operation_values(from_rpm=None, to_rpm=None, duration=None) -> dict:
     return out
 
 
-def cosimulate(model, fmu_dir, duration, step=1e-5, method="implicit", operation=None, inprocess=False,
+def cosimulate(model, fmu_dir, duration, step=1e-5, method="interface", operation=None, inprocess=False,
                rollback=False, record_every=1, sink=None, whole=False) -> SimulationRecord:
     """Run the co-simulation; returns a SimulationRecord with the monolithic model's channels (data in
     memory unless ``sink(t, rows)`` takes the blocks) and the master's statistics. ``whole``: run

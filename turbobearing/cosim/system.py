@@ -30,7 +30,7 @@ class System:
     components: dict = field(default_factory=dict)
     connections: list = field(default_factory=list)
     step: float | None = None
-    method: str = "implicit"
+    method: str = "interface"
     order: list | None = None
     start_time: float = 0.0
     stop_time: float | None = None
