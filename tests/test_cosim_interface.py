@@ -120,3 +120,24 @@ def test_interface_coupling_through_fmi_equals_in_process_and_rolls_back_exactly
         m.free_state(saved)
     assert np.array_equal(r1[1], r2[1])
     assert not np.allclose(r1[1][0], r1[1][-1])
+
+
+def test_cosim_command_runs_the_decomposed_system_with_the_interface_coupling(tmp_path, model, setup):
+    import subprocess
+
+    from turbobearing.cosim.system import System
+    from turbobearing.results import Results
+
+    fmus, ref = setup
+    out = tmp_path / "co"
+    r = subprocess.run([sys.executable, "-m", "turbobearing", "cosim", "tc-ffrb", "--fmus", str(fmus), "--inprocess",
+                        "--duration", "0.004", "--from", str(RPM), "--to", str(RPM), "--out", str(out)],
+                       capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr
+    assert "coupling interface, step 5e-06 s" in r.stdout  # the defaults
+    assert System.from_ssd(out / "cosim.ssd").method == "interface"
+    with Results(out / "results.h5") as res:
+        assert res.complete and [c for c, _ in ref.channels] == list(res.channels)
+        x = res.channel("outputs/compressor_nose/x")
+        xr = np.interp(res.time, ref.time, ref["outputs/compressor_nose/x"])
+        assert np.abs(x - xr).max() < 1e-3 * np.abs(xr).max()

@@ -30,12 +30,14 @@ def register(subparsers) -> None:
     p.add_argument("--coupling", choices=METHODS, default="interface",
                    help="communication step method (default interface: each bearing integrates its journal on the "
                    "rotor's local journal model and hands the rotor the step's mean force)")
-    p.add_argument("--step", type=float, default=1e-5, help="communication step in s (default 1e-5)")
+    p.add_argument("--step", type=float, default=None,
+                   help="communication step in s (default 5e-6: the step at which the interface coupling follows the "
+                   "monolithic run-up through its whirl regimes; with --whole 1e-4)")
     p.add_argument("--fmus", default=None, help="folder holding BeamRotor.fmu and FloatingRingBearing.fmu built for MODEL")
     p.add_argument("--inprocess", action="store_true", help="call the FMUs' components directly (no FMI calls; faster)")
     p.add_argument("--whole", action="store_true",
                    help="co-simulate TurbochargerSystem.fmu, the whole model as one FMU, instead of the rotor and "
-                   "bearing FMUs (fast: the monolithic model's cost plus FMI per step; use --step 1e-4)")
+                   "bearing FMUs (fast: the monolithic model's cost plus FMI per step; default step 1e-4)")
     p.add_argument("--rollback", action="store_true", help="retry a refused communication step as two half steps")
     p.add_argument("--every", type=int, default=None,
                    help="record every N-th communication point (default 4; with --whole 1)")
@@ -69,7 +71,8 @@ def run(args) -> int:
     from turbobearing.model.loader import load_model
 
     model = load_model(args.model)
-    step = check_range("--step", args.step, 0.0, 1e-3, lo_inclusive=False, unit=" s")
+    step = (1e-4 if args.whole else 5e-6) if args.step is None else args.step
+    step = check_range("--step", step, 0.0, 1e-3, lo_inclusive=False, unit=" s")
     every = (1 if args.whole else 4) if args.every is None else args.every
     if every < 1:
         raise ParameterError(f"--every = {every} must be >= 1")
@@ -104,7 +107,7 @@ def run(args) -> int:
     how = "TurbochargerSystem.fmu" if args.whole else f"coupling {args.coupling}"
     print(f"co-simulated {s['simulated_s']:.4g} s in {s['wall_s']:.1f} s ({s['communication_steps']} steps, "
           f"{s['us_per_step']:.0f} us/step, {how}, step {step:g} s)")
-    print(f"results: {out / 'results.npz'}, figures: {out / 'cosim.png'}, system: {out / 'cosim.ssd'}")
+    print(f"results: {out / 'results.h5'} (and .npz), figures: {out / 'cosim.png'}, system: {out / 'cosim.ssd'}")
     return 0
 
 
