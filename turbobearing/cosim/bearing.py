@@ -8,6 +8,10 @@ hold over the step as a first-order hold), and the shaft speed is held (``SC_W0 
 integrator's step size is carried from one communication step to the next, so sub-stepping costs only
 what the bearing's stiffness asks for.
 
+With the rotor's ``interface.*`` signals connected (interface coupling, ``interface_model``) the step
+instead integrates the journal too, on the rotor's local journal model with the bearing's own films, and
+``force_mean.*`` is the mean journal force of the step, which the rotor then holds.
+
 Outputs are the kernel's outputs (forces on journal and housing, friction torques, diagnostics) at the
 current state and kinematics: after a step the kinematics extrapolated to its end, after the host sets
 new inputs those inputs (direct feedthrough). ``stiffness.*`` and ``damping.*`` are the instantaneous
@@ -85,8 +89,9 @@ class BearingComponent(Component):
         self.g_coef = self.new_group()
         self.g_mean = self.new_group()
         self.mean_vrs = np.array([self.add(Var(f"force_mean.{q}", "output", "N",
-                                               f"mean force on the journal over the last step (impulse / step), {q}; "
-                                               "before the first step the force at the inputs", 0.0, group=self.g_mean))
+                                               f"mean force on the journal over the last step (impulse / step) with the "
+                                               f"interface signals connected, {q}; otherwise (and before the first step) "
+                                               "the force at the inputs", 0.0, group=self.g_mean))
                                   for q in "xy"])
         self.out_vrs = np.array([
             self.add(Var(n, "output", fmi_unit(u), _FORCE_DESC.get(n, n.replace("_", " ")), 0.0,

@@ -7,6 +7,11 @@ the communication point and its linearised stiffness and damping into the input-
 point; the compiled integrator then takes the rotor across the step with F = F0 − K (r − r0) − C (v − v0).
 With K = C = 0 (coefficients not connected) that is the plain zero-order hold of the force.
 
+For the interface coupling the rotor also gives, per station, the journal as its bearing sees the rotor
+(``<station>.interface.*``, ``interface_model.station_interface``), computed when read: it then holds the
+bearings' step-mean forces (``force_mean.*`` connected to ``<station>.force.*``), and predicts its own
+motion over its last step with the forces held (on a separate integrator state).
+
 The speed programme (``operation.*``) and drive (prescribed speed or speed controller) are the model
 file's; ``drive.torque`` adds an external torque (e.g. turbine minus compressor torque) to the shaft,
 and the bearings' friction torques act on it through ``<station>.friction_torque``. The initial state is
