@@ -1,18 +1,21 @@
 """Co-simulation against the monolithic model: error per coupling and communication step, cost per step.
 
     python benchmarks/bench_cosim.py [--fmus DIR] [--speed RPM] [--duration S] [--runup S] [--system-runup S]
-                                     [--runup-accuracy S] [--methods M,...] [--steps H,...]
+                                     [--runup-accuracy S] [--runup-steps H,...] [--reference-tolerance S]
+                                     [--methods M,...] [--steps H,...]
 
-1. Constant speed (default 20 krpm, 20 ms): for each coupling (jacobi, gauss-seidel, implicit) and
+1. Constant speed (default 20 krpm, 20 ms): for each coupling of ``--methods`` ('' skips) and
    communication step, the largest deviation of the compressor-nose displacement from the monolithic
    reference (relative to the largest |x_ref|), the ring speed deviation and the dominant frequency of
    the nose motion; a run whose component refuses a step (journal outside the clearance) is unstable.
-2. Run-up wall time, co-simulation (FMI and in process) against the monolithic run-up, measured here,
-   and where the microseconds of a communication step go.
+2. ``--runup S`` (0 skips): run-up wall time, co-simulation (FMI and in process) against the monolithic
+   run-up, measured here, and where the microseconds of a communication step go.
 3. ``--runup-accuracy S``: the first S s of the default run-up co-simulated with the interface coupling
-   (in process) against the monolithic run: nose peak-to-peak, ring speed and the strongest
+   (in process) against the monolithic run at rtol 1e-6: nose peak-to-peak, ring speed and the strongest
    sub-synchronous frequency per 50 ms window, wall-time ratio.
-4. The whole default run-up with TurbochargerSystem.fmu (the monolithic model as one FMU) stepped by the
+4. ``--reference-tolerance S``: the same windows for the monolithic run at rtol 1e-4 and 1e-5 against
+   1e-6 (how well the reference itself is converged).
+5. ``--system-runup S`` (0 skips): the whole default run-up with TurbochargerSystem.fmu (the monolithic model as one FMU) stepped by the
    master through FMI at 100 µs, against the monolithic run: wall-time ratio and nose p2p per 0.1 s.
 """
 
@@ -80,6 +83,8 @@ def main(argv=None):
     ap.add_argument("--runup-accuracy", type=float, default=0.0,
                     help="run-up duration (s) co-simulated with the interface coupling against the monolithic run (0: skip)")
     ap.add_argument("--runup-steps", default="2e-5,4e-5", help="communication steps of --runup-accuracy")
+    ap.add_argument("--reference-tolerance", type=float, default=0.0,
+                    help="run-up duration (s) of the monolithic runs at rtol 1e-4 and 1e-5 against 1e-6 (0: skip)")
     ap.add_argument("--system-runup", type=float, default=5.0,
                     help="run-up duration (s) for TurbochargerSystem.fmu against the monolithic model (0: skip)")
     a = ap.parse_args(argv)
@@ -89,39 +94,74 @@ def main(argv=None):
         import build_fmu
         fmus = tempfile.mkdtemp(prefix="tbfmu_bench_")
         build_fmu.build_all(fmus, check=False)
-    ref = reference(model, a.speed, a.duration)
-    op = operation_values(a.speed, a.speed, 1.0)
-    print(f"## accuracy at {a.speed:.0f} rpm, {a.duration * 1e3:.0f} ms (in process; reference rosw rtol 1e-6)")
+    methods = [m for m in a.methods.split(",") if m]
+    if methods:
+        step_accuracy(model, fmus, a.speed, a.duration, methods, [float(h) for h in a.steps.split(",")])
+    if a.runup > 0:
+        run_up_timing(model, fmus, a.runup)
+    if a.runup_accuracy > 0:
+        runup_accuracy(model, fmus, a.runup_accuracy, [float(h) for h in a.runup_steps.split(",")])
+    if a.reference_tolerance > 0:
+        reference_tolerance(model, a.reference_tolerance)
+    if a.system_runup > 0:
+        system_fmu_runup(model, fmus, a.system_runup, 1e-4)
+
+
+def step_accuracy(model, fmus, rpm, duration, methods, steps):
+    """Error of each coupling and communication step against the monolithic run at constant speed."""
+    ref = reference(model, rpm, duration)
+    op = operation_values(rpm, rpm, 1.0)
+    print(f"## accuracy at {rpm:.0f} rpm, {duration * 1e3:.0f} ms (in process; reference rosw rtol 1e-6)")
     print("| coupling | step (s) | nose max err | ring speed max err | f nose (Hz) | f ref (Hz) | us/step |")
     print("|---|---|---|---|---|---|---|")
-    for method in filter(None, a.methods.split(",")):
-        for h in [float(s) for s in a.steps.split(",")]:
+    for method in methods:
+        for h in steps:
             try:
-                rec = cosimulate(model, fmus, a.duration, h, method, op, inprocess=True)
+                rec = cosimulate(model, fmus, duration, h, method, op, inprocess=True)
                 c = compare(rec, ref)
                 print(f"| {method} | {h:g} | {c['nose_err']:.3%} | {c['ring_err']:.2e} | {c['f']:.1f} | {c['f_ref']:.1f} | "
                       f"{rec.stats['us_per_step']:.0f} |", flush=True)
             except CosimError as e:
                 print(f"| {method} | {h:g} | unstable: {str(e).splitlines()[-1].strip()[:90]} | | | | |", flush=True)
-    # run-up timing: monolithic vs co-simulation over the same run-up segment
+
+
+def run_up_timing(model, fmus, duration):
+    """Wall time per communication step of the co-simulated run-up against the monolithic run."""
     sysm = AssembledSystem(model)
     simulate(sysm, 0.002)  # warm
     t0 = time.perf_counter()
-    mono = simulate(sysm, a.runup)
+    mono = simulate(sysm, duration)
     t_mono = time.perf_counter() - t0
-    print(f"\n## run-up 20 krpm -> (5 s programme), first {a.runup:g} s")
+    print(f"\n## run-up 20 krpm -> (5 s programme), first {duration:g} s")
     print(f"monolithic: {t_mono:.2f} s wall, {mono.stats['steps']} steps, {mono.stats['wall_per_step_us']:.0f} us/step")
     for inproc, method, h in ((False, "implicit", 1e-5), (True, "implicit", 1e-5), (False, "interface", 1e-5),
                               (True, "interface", 1e-5), (False, "interface", 2e-5), (True, "interface", 2e-5)):
-        rec = cosimulate(model, fmus, a.runup, h, method, None, inprocess=inproc, record_every=10)
+        rec = cosimulate(model, fmus, duration, h, method, None, inprocess=inproc, record_every=10)
         s = rec.stats
         parts = ", ".join(f"{k[3:]} {v:.0f}" for k, v in s.items() if k.startswith("us_") and k != "us_per_step")
         print(f"co-sim {method} {'in-process' if inproc else 'FMI'} h={h:g}: {s['wall_s']:.2f} s stepping "
               f"(+{s['init_s']:.1f} s start), ratio {s['wall_s'] / t_mono:.1f}x; {s['us_per_step']:.0f} us/step ({parts})")
-    if a.runup_accuracy > 0:
-        runup_accuracy(model, fmus, a.runup_accuracy, [float(h) for h in a.runup_steps.split(",")])
-    if a.system_runup > 0:
-        system_fmu_runup(model, fmus, a.system_runup, 1e-4)
+
+
+def window_deviations(a, b):
+    """(p2p, ring speed, sub-synchronous frequency) relative deviations of window metrics a from b."""
+    (pc, rc, fc), (pm, rm, fm) = a, b
+    m = min(pc.size, pm.size)
+    both = np.isfinite(fc[:m]) & np.isfinite(fm[:m])
+    return (np.abs(pc[:m] / pm[:m] - 1), np.abs(rc[:m] / rm[:m] - 1), np.abs(fc[:m][both] / fm[:m][both] - 1))
+
+
+def reference_tolerance(model, duration):
+    runs = {rtol: window_metrics(simulate(AssembledSystem(model), duration, rtol=rtol, sample_rate=50e3))
+            for rtol in (1e-4, 1e-5, 1e-6)}
+    print(f"\n## monolithic run-up, first {duration:g} s: rtol against 1e-6, per 50 ms window (median / largest)")
+    print("| rtol | nose p2p | ring speed | strongest sub-synchronous frequency | worst p2p windows (s) |")
+    print("|---|---|---|---|---|")
+    for rtol in (1e-4, 1e-5):
+        dp, dr, df = window_deviations(runs[rtol], runs[1e-6])
+        worst = ", ".join(f"{(i + 0.5) * 0.05:.3f}" for i in np.argsort(dp)[-3:])
+        print(f"| {rtol:g} | {np.median(dp):.2%} / {dp.max():.1%} | {np.median(dr):.1e} / {dr.max():.1e} | "
+              f"{np.median(df):.2%} / {df.max():.2%} | {worst} |", flush=True)
 
 
 def window_metrics(rec, window=0.05):
@@ -146,24 +186,21 @@ def runup_accuracy(model, fmus, duration, steps):
     sysm = AssembledSystem(model)
     simulate(sysm, 0.002)  # warm
     t0 = time.perf_counter()
-    mono = simulate(sysm, duration, sample_rate=50e3)
+    simulate(sysm, duration, sample_rate=50e3)  # the wall-time baseline: the default tolerance
     t_mono = time.perf_counter() - t0
-    pm, rm, fm = window_metrics(mono)
-    print(f"\n## run-up, first {duration:g} s, interface coupling in process against the monolithic run "
-          f"({t_mono:.1f} s); deviations per 50 ms window: median / largest")
+    pm, rm, fm = window_metrics(simulate(sysm, duration, rtol=1e-6, sample_rate=50e3))
+    print(f"\n## run-up, first {duration:g} s, interface coupling in process against the monolithic run at rtol 1e-6 "
+          f"(ratio: to the monolithic run at its default tolerance, {t_mono:.1f} s); deviations per 50 ms window: "
+          "median / largest")
     print("| step | wall (s) | ratio | nose p2p | ring speed | strongest sub-synchronous frequency |")
     print("|---|---|---|---|---|---|")
     for h in steps:
         rec = cosimulate(model, fmus, duration, h, "interface", None, inprocess=True, record_every=max(1, int(round(2e-5 / h))))
-        pc, rc, fc = window_metrics(rec)
-        m = min(pc.size, pm.size)
-        dp = np.abs(pc[:m] / pm[:m] - 1)
-        dr = np.abs(rc[:m] / rm[:m] - 1)
-        both = np.isfinite(fc[:m]) & np.isfinite(fm[:m])
-        df = np.abs(fc[:m][both] / fm[:m][both] - 1)
+        dp, dr, df = window_deviations(window_metrics(rec), (pm, rm, fm))
+        m = dp.size
         s = rec.stats
         print(f"| {h * 1e6:g} us | {s['wall_s']:.1f} | {s['wall_s'] / t_mono:.1f}x | {np.median(dp):.2%} / {dp.max():.2%} | "
-              f"{np.median(dr):.1e} / {dr.max():.1e} | {np.median(df):.2%} / {df.max():.2%} ({both.sum()} of {m} windows) |",
+              f"{np.median(dr):.1e} / {dr.max():.1e} | {np.median(df):.2%} / {df.max():.2%} ({df.size} of {m} windows) |",
               flush=True)
 
 
