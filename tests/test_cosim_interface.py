@@ -141,3 +141,27 @@ def test_cosim_command_runs_the_decomposed_system_with_the_interface_coupling(tm
         x = res.channel("outputs/compressor_nose/x")
         xr = np.interp(res.time, ref.time, ref["outputs/compressor_nose/x"])
         assert np.abs(x - xr).max() < 1e-3 * np.abs(xr).max()
+
+
+def test_bearing_refuses_interface_signals_that_are_no_journal_model(model):
+    from turbobearing.cosim.bearing import FloatingRingComponent
+    from turbobearing.cosim.component import CosimInputError
+
+    c = FloatingRingComponent(model.source)
+    c.initialize(0.0)
+    w = RPM * math.pi / 30
+    c.set([c.vr(n) for n in ("journal.x", "journal.y", "journal.vx", "journal.vy", "shaft.speed")], [0.0, -3e-6, 0.0, 0.0, w])
+    sig = dict(zip(IM.NAMES, np.zeros(IM.N_SIGNALS)))
+    sig.update({"interface.compliance.xx": 65.0, "interface.compliance.yy": 65.0})
+    c.set([c.vr(n) for n in sig], list(sig.values()))
+    c.step(0.0, 1e-5)  # a plain 15 g journal: fine
+    fm = c.get([c.vr("force_mean.y")])[0]
+    assert math.isfinite(fm) and fm != c.get([c.vr("force.y")])[0]  # a mean over the step, not the end value
+    for bad in ({"interface.compliance.yy": -65.0}, {"interface.compliance.xy": 200.0, "interface.compliance.yx": 200.0}):
+        c.set([c.vr(n) for n in bad], list(bad.values()))
+        with pytest.raises(CosimInputError, match="interface.compliance.xx.*not an inverse mass"):
+            c.step(1e-5, 1e-5)
+        c.set([c.vr(n) for n in sig], [sig[n] for n in sig])
+    c.set([c.vr("interface.horizon")], [-1e-5])
+    with pytest.raises(CosimInputError, match="interface.horizon = -1e-05 s must be >= 0"):
+        c.step(1e-5, 1e-5)

@@ -210,6 +210,12 @@ class BearingComponent(Component):
     def _step_interface(self, t, h, kin, signals) -> None:
         """The step on the rotor's local journal model (``interface_model``): journal, ring and films
         integrated together; the mean force over the step is the output the rotor holds."""
+        g = signals[IM.I_G:IM.I_G + 4]
+        if not (g[0] > 0.0 and g[3] > 0.0 and g[0] * g[3] - 0.25 * (g[1] + g[2]) ** 2 > 0.0):
+            raise CosimInputError(f"inputs {', '.join(IM.COMPLIANCE)} = {', '.join(f'{x:.6g}' for x in g)} 1/kg are not "
+                                  "an inverse mass (positive definite)")
+        if signals[IM.I_HOR] < 0.0:
+            raise CosimInputError(f"input {IM.HORIZON[0]} = {signals[IM.I_HOR]:.6g} s must be >= 0")
         jm = self.jm
         jm.start_step(t, kin, signals, self.y[2:])
         self.h_if = advance(jm.y, t, h, self.h_if, jm.S, self.atol_if, self.rtol, jm.bout, self.stats, self.work_if,
