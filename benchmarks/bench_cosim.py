@@ -171,15 +171,25 @@ def window_metrics(rec, window=0.05):
 
     t = rec.time
     x, y = rec["outputs/compressor_nose/x"], rec["outputs/compressor_nose/y"]
-    k = np.floor(t / window).astype(int)
-    k[-1] = k[-2]
-    n = k.max()
-    p2p = np.array([2 * np.hypot(np.ptp(x[k == i]) / 2, np.ptp(y[k == i]) / 2) for i in range(n)])
-    ring = np.array([rec[RING][k == i].mean() for i in range(n)])
+    k = window_index(t, window)
+    p2p = window_p2p(k, x, y)
+    ring = np.array([rec[RING][k == i].mean() for i in range(p2p.size)])
     sub = subsynchronous(t, rec["rotor/angle"], rec["rotor/speed"], x, y, duration=window, overlap=0.0)
     f = np.abs(sub.peak_frequency_hz[:, 0])
-    m = min(n, f.size)
+    m = min(p2p.size, f.size)
     return p2p[:m], ring[:m], f[:m]
+
+
+def window_index(t, window):
+    """Window number of each sample (the sample at the end of the last window belongs to it)."""
+    k = np.floor(t / window).astype(int)
+    k[-1] = k[-2]
+    return k
+
+
+def window_p2p(k, x, y):
+    """Orbit peak-to-peak per window (``window_index``): 2·hypot of the half ranges of x and y."""
+    return np.array([2 * np.hypot(np.ptp(x[k == i]) / 2, np.ptp(y[k == i]) / 2) for i in range(k.max() + 1)])
 
 
 def runup_accuracy(model, fmus, duration, steps):
@@ -223,14 +233,8 @@ def system_fmu_runup(model, fmus, duration, step):
         t, data = m.run(duration, ["tc.compressor_nose.x", "tc.compressor_nose.y"])
         t_co = time.perf_counter() - t0
     ref = np.column_stack([np.interp(t, mono.time, mono[f"outputs/compressor_nose/{q}"]) for q in "xy"])
-    n = max(int(round(0.1 / step)), 1)
-
-    def p2p(xy):
-        k = xy.shape[0] // n
-        w = xy[:k * n].reshape(k, n, 2)
-        return 2 * np.hypot(np.ptp(w[:, :, 0], axis=1) / 2, np.ptp(w[:, :, 1], axis=1) / 2)
-
-    a, b = p2p(data), p2p(ref)
+    k = window_index(t, 0.1)
+    a, b = window_p2p(k, data[:, 0], data[:, 1]), window_p2p(k, ref[:, 0], ref[:, 1])
     print(f"\n## TurbochargerSystem.fmu through FMI, {step * 1e6:.0f} us steps, run-up first {duration:g} s")
     print(f"monolithic {t_mono:.2f} s, system FMU {t_co:.2f} s: ratio {t_co / t_mono:.2f}x, "
           f"{1e6 * t_co / (duration / step):.0f} us per communication step")
