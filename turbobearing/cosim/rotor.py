@@ -42,7 +42,7 @@ _COEF = ("stiffness.xx", "stiffness.xy", "stiffness.yx", "stiffness.yy",
 
 
 class RotorComponent(Component):
-    state_attributes = ("y", "h_int", "work", "h_last", "work_pred", "h_pred")
+    state_attributes = ("y", "h_int", "work", "h_last")
     outputs_in_init = True  # the bearings' start state is built from the shaft speed a host hands on
 
     def __init__(self, model_source: str):
@@ -139,12 +139,11 @@ class RotorComponent(Component):
         # so they belong to the FMU state (exact rollback)
         self.work = I.new_rosw_work(self.y.size)
         self.use_rosw = int(self.v[self.index["solver.integrator"]]) == 0
-        # the interface signals' prediction: the rotor over its last step with the forces held, on its
-        # own integrator state (it must not change the run's)
+        # the interface signals' prediction: the rotor over its last step with the forces held, on a copy
+        # of the run's integrator state (so it is a function of the FMU state, however often it is read)
         self.h_last = 0.0
         self.y_pred = np.zeros_like(self.y)
         self.work_pred = I.new_rosw_work(self.y.size)
-        self.h_pred = 1e-6
         self.stats_pred = I.new_stats()
         self._outputs(self.time)
 
@@ -194,8 +193,10 @@ class RotorComponent(Component):
         if h > 0.0:
             y_end = self.y_pred
             y_end[:] = self.y
-            self.h_pred = advance(y_end, t, h, self.h_pred, self.system.S, self.atol, self.rtol, self.bout,
-                                  self.stats_pred, self.work_pred if self.use_rosw else None, "rotor (interface prediction)")
+            for a, b in zip(self.work_pred, self.work):
+                a[...] = b
+            advance(y_end, t, h, self.h_int, self.system.S, self.atol, self.rtol, self.bout, self.stats_pred,
+                    self.work_pred if self.use_rosw else None, "rotor (interface prediction)")
         sig = np.zeros(IM.N_SIGNALS)
         for b in range(len(self.stations)):
             IM.station_interface(self.system, t, self.y, b, self.bout, sig, h, y_end)
