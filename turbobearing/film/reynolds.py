@@ -357,6 +357,14 @@ def _node_coefficients(P, mask, ID, RR, SW, psup, j, i):
     return idg, idg * RR[j, i] - w * psup
 
 
+@njit(inline="always")
+def _relaxed(pk, snb, idg, q, omega):
+    """One over-relaxed Gauss–Seidel update of a node, clamped at zero (Gümbel); NaN stays NaN. Inlined
+    in numba's IR, so the unit-stride rows keep their vectorisation and the callers' fastmath flags."""
+    pn = pk + omega * (snb * idg - q - pk)
+    return 0.0 if pn < 0.0 else pn
+
+
 @njit(cache=True, fastmath=_FM)
 def _rb_row(pc, po, aE, aW, aN, aS, idg, q, b, e0, w0, bn, bs, count, omega):
     """Relax ``count`` nodes of one colour in one row; unsigned offsets so that the compiler sees unit
@@ -365,9 +373,7 @@ def _rb_row(pc, po, aE, aW, aN, aS, idg, q, b, e0, w0, bn, bs, count, omega):
         um = uint64(m)
         k = b + um
         snb = aE[k] * po[e0 + um] + aW[k] * po[w0 + um] + aN[k] * po[bn + um] + aS[k] * po[bs + um]
-        pk = pc[k]
-        pn = pk + omega * (snb * idg[k] - q[k] - pk)
-        pc[k] = 0.0 if pn < 0.0 else pn  # NaN stays NaN
+        pc[k] = _relaxed(pc[k], snb, idg[k], q[k], omega)
 
 
 @njit(cache=True, fastmath=_FM)
@@ -381,8 +387,7 @@ def _rb_row_check(pc, po, aE, aW, aN, aS, idg, q, b, e0, w0, bn, bs, count, omeg
         k = b + um
         snb = aE[k] * po[e0 + um] + aW[k] * po[w0 + um] + aN[k] * po[bn + um] + aS[k] * po[bs + um]
         pk = pc[k]
-        pn = pk + omega * (snb * idg[k] - q[k] - pk)
-        pn = 0.0 if pn < 0.0 else pn
+        pn = _relaxed(pk, snb, idg[k], q[k], omega)
         pc[k] = pn
         d = abs(pn - pk)
         dp = d if d > dp else dp
@@ -513,8 +518,7 @@ def sor_red_black(P, mask, AE, AN, ID, RR, SW, p_supply, omega, tol, max_iter, R
                     snb = aE[k] * wrap + aW[k] * po[k]
                 snb += aN[k] * po[k + uint64(hw)] + aS[k] * po[k - uint64(hw)]
                 pk = pc[k]
-                pn = pk + omega * (snb * idg[k] - q[k] - pk)
-                pn = 0.0 if pn < 0.0 else pn
+                pn = _relaxed(pk, snb, idg[k], q[k], omega)
                 pc[k] = pn
                 if check:
                     _track(pk, pn, idg[k], acc)
@@ -526,8 +530,7 @@ def sor_red_black(P, mask, AE, AN, ID, RR, SW, p_supply, omega, tol, max_iter, R
                 pe = RB[(j & 1) * sz + j * hw]
                 snb = s_e[j] * pe + s_w[j] * pw + s_n[j] * p_seam[j + 1] + s_s[j] * p_seam[j - 1]
                 pk = p_seam[j]
-                pn = pk + omega * (snb * s_idg[j] - s_q[j] - pk)
-                pn = 0.0 if pn < 0.0 else pn
+                pn = _relaxed(pk, snb, s_idg[j], s_q[j], omega)
                 p_seam[j] = pn
                 if check:
                     _track(pk, pn, s_idg[j], acc)
