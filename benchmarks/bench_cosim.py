@@ -42,6 +42,7 @@ from turbobearing.system.simulate import simulate  # noqa: E402
 
 NOSE = "outputs/compressor_nose/x"
 RING = "bearings/turbine/ring.speed"
+EPS = "bearings/turbine/inner.eps"
 
 
 def peak_frequency(t, x):
@@ -63,7 +64,8 @@ def compare(rec, ref):
     wr = np.interp(rec.time, ref.time, ref[RING])
     return {"nose_err": float(np.max(np.abs(x - xr)) / np.max(np.abs(xr))),
             "ring_err": float(np.max(np.abs(w - wr)) / np.max(np.abs(wr))),
-            "f": peak_frequency(rec.time, x), "f_ref": peak_frequency(rec.time, xr)}
+            "f": peak_frequency(rec.time, x), "f_ref": peak_frequency(rec.time, xr),
+            "eps_end": float(rec[EPS][-1] / np.interp(rec.time[-1], ref.time, ref[EPS]) - 1)}
 
 
 def reference(model, rpm, duration, rtol=1e-6):
@@ -112,17 +114,17 @@ def step_accuracy(model, fmus, rpm, duration, methods, steps):
     ref = reference(model, rpm, duration)
     op = operation_values(rpm, rpm, 1.0)
     print(f"## accuracy at {rpm:.0f} rpm, {duration * 1e3:.0f} ms (in process; reference rosw rtol 1e-6)")
-    print("| coupling | step (s) | nose max err | ring speed max err | f nose (Hz) | f ref (Hz) | us/step |")
-    print("|---|---|---|---|---|---|---|")
+    print("| coupling | step (s) | nose max err | ring speed max err | f nose (Hz) | f ref (Hz) | turbine inner eps at the end | us/step |")
+    print("|---|---|---|---|---|---|---|---|")
     for method in methods:
         for h in steps:
             try:
                 rec = cosimulate(model, fmus, duration, h, method, op, inprocess=True)
                 c = compare(rec, ref)
                 print(f"| {method} | {h:g} | {c['nose_err']:.3%} | {c['ring_err']:.2e} | {c['f']:.1f} | {c['f_ref']:.1f} | "
-                      f"{rec.stats['us_per_step']:.0f} |", flush=True)
+                      f"{c['eps_end']:+.2%} | {rec.stats['us_per_step']:.0f} |", flush=True)
             except CosimError as e:
-                print(f"| {method} | {h:g} | unstable: {str(e).splitlines()[-1].strip()[:90]} | | | | |", flush=True)
+                print(f"| {method} | {h:g} | unstable: {str(e).splitlines()[-1].strip()[:90]} | | | | | |", flush=True)
 
 
 def run_up_timing(model, fmus, duration):
