@@ -1,6 +1,6 @@
 """Model files (TOML) → SystemModel. Units at the edge (mm, µm, g·mm, rpm, °C), SI after this module.
 
-The format is documented in README.md ("Model files"); every key is read here and nowhere else.
+The format is documented in docs/model-files.md; every key is read here and nowhere else.
 """
 
 from __future__ import annotations
