@@ -289,6 +289,14 @@ class FloatingRingBearing(Bearing):
         t_o = s.thermal.outer_film if s.thermal.outer_film is not None else s.supply_temperature
         return np.array([0.0, 0.0, 0.0, 0.0, self.petroff_speed_ratio(t_i, t_o) * shaft_speed, t_i, t_o, 0.0])
 
+    def start_state(self, load, speed, housing=(0.0, 0.0)):
+        """The steady operating point under ``load`` at ``speed`` (``steady_state``); at rest the ring
+        centred, films at their start temperatures, journal at the housing centre."""
+        if speed > 0.0:
+            ss = steady_state(self, load, speed, housing)
+            return ss.state, ss.journal
+        return self.initial_state(0.0), (float(housing[0]), float(housing[1]))
+
     def operating_geometry(self, t_inner, t_outer):
         """(D_i, c_i, D_o, c_o) in m at the given film temperatures (K)."""
         return operating_geometry(self.params, float(t_inner), float(t_outer))

@@ -90,6 +90,14 @@ class Bearing:
     def initial_state(self) -> np.ndarray:
         return np.zeros(self.n_states)
 
+    def start_state(self, load, speed, housing=(0.0, 0.0)):
+        """Where a time simulation starts this bearing: ``(states, (journal x, journal y))`` with the
+        journal carrying the static ``load`` (N, (Wx, Wy), the force the rotor puts on it) at shaft
+        ``speed`` (rad/s), the housing centre at ``housing`` (m). The system assembly calls this for
+        every bearing (no kind-specific code there); kinds with their own equilibrium override it.
+        Default: ``initial_state()`` with the journal at the housing centre."""
+        return self.initial_state(), (float(housing[0]), float(housing[1]))
+
     def evaluate(self, state, kin, ws=None):
         """(dstate, out) for one state and kinematics; for scripts, tests and steady-state solvers."""
         state = np.ascontiguousarray(state, dtype=np.float64)

@@ -13,7 +13,6 @@ import numpy as np
 
 from turbobearing.bearings.coupling import InputForceBearing
 from turbobearing.bearings.factory import build_bearing
-from turbobearing.bearings.floating_ring import FloatingRingBearing, steady_state
 from turbobearing.errors import ParameterError
 from turbobearing.model.system_model import SystemModel
 from turbobearing.rotor import BeamRotor, build_rotor, craig_bampton
@@ -118,12 +117,7 @@ class AssembledSystem:
         rot = self.rotor
         fixed = {}
         for i, b in enumerate(self.bearings):
-            st = b.initial_state(w0) if isinstance(b, FloatingRingBearing) else b.initial_state()
-            jpos = (0.0, 0.0)
-            if isinstance(b, FloatingRingBearing) and w0 > 0.0:
-                ss = steady_state(b, loads[i], w0)
-                st = ss.state
-                jpos = ss.journal
+            st, jpos = b.start_state(loads[i], w0)
             y[self.state_slice(i)] = st
             fixed[rot.dof(b.node, "x")] = jpos[0]
             fixed[rot.dof(b.node, "y")] = jpos[1]
