@@ -219,7 +219,7 @@ def _pack_film(film, model, which, feed_holes):
     sigma = 1.25 * math.hypot(film.roughness_inner, film.roughness_outer)  # Gaussian rms ≈ 1.25 Ra
     contact = pack_contact(sigma=sigma)
     if model == "short":
-        return pack_short(feed=False, contact=contact), np.zeros(0)
+        return pack_short(feed=False, contact=contact, full_film=film.cavitation == "none"), np.zeros(0)
     if model == "database":
         from turbobearing.film.database_combined import get_combined, pack_combined
 

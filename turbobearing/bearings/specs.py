@@ -13,7 +13,7 @@ from turbobearing.errors import ParameterError, check_range
 from turbobearing.lubricant import Oil
 
 FILM_MODELS = ("short", "database", "reynolds")
-CAVITATION_MODELS = ("reynolds", "jfo")
+CAVITATION_MODELS = ("reynolds", "jfo", "none")  # "none": full (2π) film, short-bearing model only
 
 
 @dataclass(frozen=True)
@@ -52,6 +52,9 @@ class FilmSpec:
             raise ParameterError(f"{where}.film = {self.model!r} is not one of {', '.join(FILM_MODELS)}")
         if self.cavitation not in CAVITATION_MODELS:
             raise ParameterError(f"{where}.cavitation = {self.cavitation!r} is not one of {', '.join(CAVITATION_MODELS)}")
+        if self.cavitation == "none" and self.model != "short":
+            raise ParameterError(f"{where}.cavitation = 'none' (full 2π film) is available with film = 'short' only, "
+                                 f"not {self.model!r}")
         if self.grid[0] < 8 or self.grid[1] < 3:
             raise ParameterError(f"{where}.grid = {list(self.grid)} needs at least 8 circumferential and 3 axial nodes")
         check_range(f"{where}.roughness_inner", self.roughness_inner, 0.0, scale=1e-6, unit=" µm")

@@ -1,4 +1,4 @@
-"""Short-bearing (Ocvirk) film in closed form with the pi-film (Guembel) cavitation condition.
+"""Short-bearing (Ocvirk) film in closed form with the pi-film (Guembel) cavitation condition or a full film.
 
 For L/D -> 0 the axial pressure flow dominates and the Reynolds equation in the line-of-centres
 frame integrates in z:
@@ -13,6 +13,12 @@ in closed form (Sommerfeld substitution), with a Gauss–Legendre rule for eps <
 forms lose digits to cancellation.  The classical Ocvirk results (steady load, pi-film) are
 recovered exactly: F_r = -mu R w L^3 eps^2 / (c^2 (1-eps^2)^2), F_t = pi mu R w L^3 eps /
 (4 c^2 (1-eps^2)^1.5).
+
+``full_film=True`` keeps the whole pressure field, negative part included (the 2pi film of a squeeze
+film damper whose supply pressure or end seals keep the oil from cavitating): the integrals run over
+(0, 2 pi), where sin cos / w^3 integrates to 0, sin^2 / w^3 to pi / (1-eps^2)^1.5 and cos^2 / w^3 to
+pi (1 + 2 eps^2) / (1-eps^2)^2.5. Q_SIDE is then the outflow of the positive half (the negative half
+draws as much oil in through the ends) and CAV_FRAC is 0.
 
 Friction: Couette shear mu (U_out - U_in)/h over the full film and ``cav_shear`` times it over the
 cavitated half (1 = clearance still full of oil, the classical assumption; 0 = no shear in the
@@ -40,24 +46,27 @@ from turbobearing.film.lumped_outputs import write_lumped_outputs
 
 # Packed parameters of the short-bearing kernel.
 S_EPS_MAX, S_CAV_SHEAR, S_FEED, S_CONTACT = 0, 1, 2, 3
-N_SHORT = S_CONTACT + N_CONTACT
+S_FULL = S_CONTACT + N_CONTACT  # 1: full (2 pi) film, 0: pi-film
+N_SHORT = S_FULL + 1
 
 EPS_CLOSED_FORM = 0.02  # below: Gauss–Legendre (cancellation of the closed forms ~ 1e-16 / eps^2)
 _GL_X, _GL_W = np.polynomial.legendre.leggauss(20)
 
 
-def pack_short(eps_max=0.999, cav_shear=1.0, feed=False, contact=None):
+def pack_short(eps_max=0.999, cav_shear=1.0, feed=False, contact=None, full_film=False):
     """Packed parameter array for ``short_film``.
 
     eps_max: hydrodynamics is evaluated at min(eps, eps_max) (the CONTACT flag is raised above);
     cav_shear: fraction of full-film shear carried by the cavitated half film, in [0, 1];
-    feed: mid-plane supply line at p_s (adds its Poiseuille flow); contact: ``pack_contact(...)``.
+    feed: mid-plane supply line at p_s (adds its Poiseuille flow); contact: ``pack_contact(...)``;
+    full_film: keep the negative pressures (2 pi film) instead of the pi-film.
     """
     prm = np.zeros(N_SHORT)
     prm[S_EPS_MAX] = check_range("eps_max", eps_max, 0.0, 1.0, lo_inclusive=False, hi_inclusive=False)
     prm[S_CAV_SHEAR] = check_range("cav_shear", cav_shear, 0.0, 1.0)
     prm[S_FEED] = 1.0 if feed else 0.0
-    prm[S_CONTACT:] = pack_contact() if contact is None else contact
+    prm[S_CONTACT:S_FULL] = pack_contact() if contact is None else contact
+    prm[S_FULL] = 1.0 if full_film else 0.0
     return prm
 
 
@@ -152,18 +161,26 @@ def short_film(ex, ey, vex, vey, w_in, w_out, D, L, c, mu, p_s, prm, ws, out):
     b = eps_dot
     amp = math.hypot(a, b)
     kf = mu * R * L**3 / (c * c)
+    full = prm[S_FULL] > 0.0
     if amp > 0.0:
         phi0 = math.atan2(b, a)
-        i_sc, i_cc, i_ss, j_full = half_film_integrals(eps, phi0)
+        j_total = TWO_PI / math.sqrt(1.0 - eps * eps)
+        if full:
+            q = 1.0 - eps * eps
+            i_sc = 0.0
+            i_ss = math.pi / (q * math.sqrt(q))
+            i_cc = math.pi * (1.0 + 2.0 * eps * eps) / (q * q * math.sqrt(q))
+            j_shear = j_total
+        else:
+            i_sc, i_cc, i_ss, j_full = half_film_integrals(eps, phi0)
+            j_shear = j_full + prm[S_CAV_SHEAR] * (j_total - j_full)
         fr = kf * (a * i_sc - b * i_cc)
         ft = kf * (a * i_ss - b * i_sc)
-        j_total = TWO_PI / math.sqrt(1.0 - eps * eps)
-        j_shear = j_full + prm[S_CAV_SHEAR] * (j_total - j_full)
         phi_pk = _peak_angle(eps, phi0)
         wpk = 1.0 + eps * math.cos(phi_pk)
         pmax = 1.5 * mu * L * L / (c * c) * amp * math.sin(phi_pk - phi0) / (wpk * wpk * wpk)
         q_side = 2.0 * L * R * c * amp
-        cav = 0.5
+        cav = 0.0 if full else 0.5
     else:
         fr = 0.0
         ft = 0.0
