@@ -224,3 +224,21 @@ def test_sector_pads_bad_input_names_the_key(change, key):
 
     with pytest.raises(ParameterError, match=key):
         T.sector_table(dataclasses.replace(PADS, **change))
+
+
+def test_pressure_flow_torque_matches_the_gradient_form_on_a_fine_grid(prm):
+    """The kernel's pressure share of the drag (by parts, on its coarse nodes) against ∫∫ (h/2) ∂θp r dr dθ
+    with ∂θp from np.gradient on a fresh 4× finer solve, supply pressure included."""
+    h, omega, mu, p_s = 12e-6, 8000.0, 0.008, 3e5
+    d, ro = PADS.taper_depth, PADS.outer_radius
+    (pw, psq, ps), th, rho = T.sector_fields(PADS, h / d, 121, 57)
+    p = mu * omega * ro**2 / d**2 * pw + p_s * ps
+    H = h / d + T._taper_shape(PADS)(th[None, :], rho[:, None])
+    w = T._trapezoid(rho)[:, None] * T._trapezoid(th)[None, :]
+    ref = PADS.n_pads * ro**2 * d * np.sum(w * 0.5 * H * rho[:, None] * np.gradient(p, th, axis=1, edge_order=2))
+    end = PADS.taper_fraction * PADS.pad_angle
+    couette = PADS.n_pads * mu * omega * dblquad(
+        lambda r, t: r**3 / (h + d * max(0.0, 1.0 - t / end)), 0.0, PADS.pad_angle, PADS.inner_radius,
+        PADS.outer_radius, epsabs=0, epsrel=1e-10)[0]
+    drag = -face(prm, h, omega=omega, mu=mu, p_s=p_s)["friction_torque"]
+    assert drag - couette == pytest.approx(ref, rel=0.02)

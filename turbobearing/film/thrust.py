@@ -305,7 +305,7 @@ TABLE_H_MIN, TABLE_H_MAX, TABLE_N = 0.01, 100.0, 41
 # Each tabulated quantity q(H) is stored as q · norm(H) with a norm that makes it O(1) at both ends of the
 # range (H → 0: the flat land dominates; H → ∞: a nearly parallel film), so that linear interpolation in
 # ln H is accurate; the kernel divides by the norm at the actual H.  Index: NORM_* below.
-NORM_WEDGE, NORM_SQUEEZE, NORM_TORQUE_W, NORM_COUETTE, NORM_Q_C, NORM_Q_W, NORM_Q_SQ, NORM_Q_S = range(8)
+NORM_WEDGE, NORM_SQUEEZE, NORM_COUETTE, NORM_Q_C, NORM_Q_W, NORM_Q_SQ, NORM_Q_S = range(7)
 
 
 @njit(cache=True)
@@ -315,8 +315,6 @@ def table_norm(kind, H):
         return H * H * (1.0 + H)
     if kind == NORM_SQUEEZE:
         return H * H * H
-    if kind == NORM_TORQUE_W:
-        return 1.0 / (1.0 + H)
     if kind == NORM_COUETTE:
         return H
     if kind == NORM_Q_C:
@@ -334,8 +332,11 @@ class SectorTable:
     each stored times ``table_norm`` (see there).
 
     Unnormalised meaning, all with H = h / δ, ρ = r / r_o, p = μ ω r_o²/δ² P_w + μ ḣ r_o²/δ³ P_sq + p_s P_s:
-    ``wedge`` P_w, ``squeeze`` P_sq, ``supply`` P_s; ``torque_weights`` T with the pressure-flow share of
-    the drag torque = r_o² δ Σ T p; ``couette_torque`` ∫ ρ³ / H dρ dθ (drag torque μ ω r_o⁴ / δ times
+    ``wedge`` P_w, ``squeeze`` P_sq, ``supply`` P_s; ``torque_weights`` T (independent of H) and
+    ``torque_edge`` e with the pressure-flow share of the drag torque = r_o² δ (Σ T p + e p_s): by parts,
+    ∫∫ (H/2) ρ ∂θp dρ dθ = −∫∫ (ρ/2) ∂θH p dρ dθ + [∫ (H/2) ρ p dρ] over θ = 0 … β, the edges at the
+    groove pressure (``groove_pressure``) and H dropping by the taper's 1 from the leading edge to the
+    trailing one; ``couette_torque`` ∫ ρ³ / H dρ dθ (drag torque μ ω r_o⁴ / δ times
     it); ``inflow_*`` the leading-edge inflow, Couette and of each pressure share, in units of ω r_o² δ,
     ω r_o² δ, ḣ r_o², δ³ p_s / μ; ``area`` the node weights of ∫ ρ dρ dθ (area / r_o²); ``shape`` the
     taper's share of H at each node.
@@ -351,6 +352,7 @@ class SectorTable:
     squeeze: np.ndarray
     supply: np.ndarray
     torque_weights: np.ndarray
+    torque_edge: float
     couette_torque: np.ndarray
     inflow_couette: np.ndarray
     inflow_wedge: np.ndarray
@@ -404,16 +406,11 @@ def _build_table(pads: SectorPads, n_theta: int, n_r: int) -> SectorTable:
     area_c = (_trapezoid(rho_c) * rho_c)[:, None] * _trapezoid(theta_c)[None, :]
     Hs = np.geomspace(TABLE_H_MIN, TABLE_H_MAX, TABLE_N)
     fields = np.empty((3, Hs.size, n_r, n_theta))
-    tw = np.empty((Hs.size, n_r, n_theta))
     scalars = np.empty((5, Hs.size))
     norms = (NORM_WEDGE, NORM_SQUEEZE, None)
     for k, Hm in enumerate(Hs):
         P = np.stack(_solve_fields(fine, lambda t, r: Hm + shape_fn(t, r), supply_edges=True))
         H = Hm + shape
-        # ∫∫ (H/2) ρ ∂θP dρ dθ = Σ T P with T = (w2 H ρ / 2) Dᵀ: on the fine grid, then lumped onto the
-        # kernel's nodes in proportion to the area they stand for
-        t_fine = np.einsum("rj,ij->ri", 0.5 * w2 * H * rho[:, None], D)  # einsum: no threaded BLAS
-        t_share = np.array([np.sum(t_fine * P[m]) for m in range(3)])
         scalars[0, k] = np.sum(w2 * rho[:, None] ** 3 / H) * table_norm(NORM_COUETTE, Hm)
         lead = np.einsum("mrj,j->mr", P, D[:, 0])  # ∂θP at the leading edge
         h0 = H[:, 0]
@@ -427,12 +424,13 @@ def _build_table(pads: SectorPads, n_theta: int, n_r: int) -> SectorTable:
             fields[m, k] = coarse * (exact / quad if quad != 0.0 else 1.0)
             if norms[m] is not None:
                 fields[m, k] *= table_norm(norms[m], Hm)
-        # torque weights on the kernel's nodes: T ∝ ∂θ-weighting sampled, scaled to the wedge share
-        t_c = t_fine[pick] * (REFINE * REFINE)
-        q = np.sum(t_c * P[0][pick])
-        tw[k] = t_c * (t_share[0] / q if q != 0.0 else 1.0) * table_norm(NORM_TORQUE_W, Hm)
-    return SectorTable(pads, Hs, rho_c, theta_c, shape[pick], area_c, fields[0], fields[1], fields[2], tw,
-                       *scalars)
+    # −(ρ/2) ∂θH dρ dθ on the kernel's nodes: ∂θH dθ over each node's cell is the drop of the taper across
+    # it (exact where the taper ends inside a cell)
+    edges = np.concatenate([[0.0], 0.5 * (theta_c[1:] + theta_c[:-1]), [theta_c[-1]]])
+    torque_weights = -0.5 * (rho_c * _trapezoid(rho_c))[:, None] * np.diff(shape_fn(edges, 0.0))[None, :]
+    torque_edge = -0.5 * float(np.sum(wr * rho * groove_pressure(rho, rho[0], rho[-1])))
+    return SectorTable(pads, Hs, rho_c, theta_c, shape[pick], area_c, fields[0], fields[1], fields[2],
+                       torque_weights, torque_edge, *scalars)
 
 
 # ------------------------------------------------------------------------------------------------
@@ -440,8 +438,8 @@ def _build_table(pads: SectorPads, n_theta: int, n_r: int) -> SectorTable:
 
 # header of the packed table
 (T_NR, T_NT, T_NH, T_LNH0, T_DLNH, T_RO, T_DELTA, T_NPADS, T_R_MEAN, T_SIGMA, T_KE, T_MU_C,
- T_OFF_SHAPE, T_OFF_AREA, T_OFF_W, T_OFF_SQ, T_OFF_S, T_OFF_TW, T_OFF_TC, T_OFF_QC, T_OFF_QW,
- T_OFF_QSQ, T_OFF_QS, N_T_HEAD) = range(24)
+ T_TORQUE_EDGE, T_OFF_SHAPE, T_OFF_AREA, T_OFF_W, T_OFF_SQ, T_OFF_S, T_OFF_TW, T_OFF_TC, T_OFF_QC, T_OFF_QW,
+ T_OFF_QSQ, T_OFF_QS, N_T_HEAD) = range(25)
 
 # outputs of one face
 (F_FORCE, F_TORQUE, F_POWER, F_FLOW, F_HMIN, F_PMAX, F_CONTACT_FORCE, F_CONTACT, F_CAV, N_FACE_OUT) = range(10)
@@ -468,6 +466,7 @@ def pack_table(table: SectorTable, contact=None) -> np.ndarray:
     head[T_DELTA] = pads.taper_depth
     head[T_NPADS] = pads.n_pads
     head[T_R_MEAN] = 0.5 * (pads.inner_radius + pads.outer_radius)
+    head[T_TORQUE_EDGE] = table.torque_edge
     if contact is not None:
         head[T_SIGMA], head[T_KE], head[T_MU_C] = contact
     head[T_OFF_SHAPE:T_OFF_QS + 1] = offs
@@ -508,11 +507,10 @@ def thrust_face(prm, h_min, h_dot, omega, mu, p_s, out):
     f = x - k
     cw = mu * omega * ro * ro / (delta * delta) / table_norm(NORM_WEDGE, H)
     csq = mu * h_dot * ro * ro / (delta * delta * delta) / table_norm(NORM_SQUEEZE, H)
-    ctw = 1.0 / table_norm(NORM_TORQUE_W, H)
     o_w = int(prm[T_OFF_W]) + k * nn
     o_sq = int(prm[T_OFF_SQ]) + k * nn
     o_s = int(prm[T_OFF_S]) + k * nn
-    o_tw = int(prm[T_OFF_TW]) + k * nn
+    o_tw = int(prm[T_OFF_TW])
     o_a = int(prm[T_OFF_AREA])
     o_sh = int(prm[T_OFF_SHAPE])
     sigma = prm[T_SIGMA]
@@ -532,7 +530,7 @@ def thrust_face(prm, h_min, h_dot, omega, mu, p_s, out):
         total_area += area
         if p > 0.0:
             force += area * p
-            tq += (g * prm[o_tw + i] + f * prm[o_tw + nn + i]) * p
+            tq += prm[o_tw + i] * p
             if p > pmax:
                 pmax = p
         elif p < 0.0:
@@ -542,7 +540,7 @@ def thrust_face(prm, h_min, h_dot, omega, mu, p_s, out):
     # drag on the runner: Couette shear and pressure flow over the pads (seed-000 style film friction),
     # plus the boundary friction of the asperities at the mean radius
     tc = _lerp(prm, int(prm[T_OFF_TC]), k, f) / table_norm(NORM_COUETTE, H)
-    drag = (mu * omega * ro**4 / delta * tc + ro * ro * delta * tq * ctw) * n_pads
+    drag = (mu * omega * ro**4 / delta * tc + ro * ro * delta * (tq + prm[T_TORQUE_EDGE] * p_s)) * n_pads
     f_cont = fc * ro * ro * n_pads
     sgn = 1.0 if omega > 0.0 else (-1.0 if omega < 0.0 else 0.0)
     drag += prm[T_MU_C] * f_cont * prm[T_R_MEAN] * sgn
