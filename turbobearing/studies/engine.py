@@ -26,7 +26,7 @@ except ImportError as exc:  # the optional extra
     from turbobearing.errors import TurbobearingError
 
     raise TurbobearingError("studies on Dask need the optional extra: pip install 'turbobearing[studies]' "
-                            f"(dask[distributed], pandas, pyarrow); or run the cases in this process with workers=0 ({exc})") from None
+                            f"(dask[distributed], bokeh, pandas, pyarrow); or run the cases in this process with workers=0 ({exc})") from None
 
 from turbobearing.studies.case import Case, progress_line, run_case
 

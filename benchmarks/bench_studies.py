@@ -1,0 +1,105 @@
+"""Studies on Dask: parallel efficiency of a sweep, cost per Monte Carlo case, seed 003's study projected.
+
+    python benchmarks/bench_studies.py efficiency [--cases 10] [--duration 0.4] [--workers 2]
+    python benchmarks/bench_studies.py cost [--simulated 0.004] [--speed 130000]
+
+``efficiency``: the same constant-speed sweep of tc-ffrb (short-bearing films, 60 ... 150 krpm) run
+serially in this process (after one warm-up case) and on a local Dask cluster, side by side; prints
+both wall times, the speed-up of the case phase (first submit to last result) and of the whole call
+(cluster start and worker imports included), and the load average before and after.
+
+``cost``: one tc-ffrb-grooved case at ``--speed`` simulated for ``--simulated`` s (after a warm-up)
+with direct Reynolds inner films on 121 x 21 and 61 x 11 (outer films: the combined database) and with
+the fast films (database, short: they do not see the grooves); prints the wall time per simulated
+second and the projection of seed 003's whole Monte Carlo study (60 samples x 2 speeds, 0.05 s
+settling + 0.15 s steady record per case) on N workers.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import shutil
+import tempfile
+import time
+from pathlib import Path
+
+from turbobearing.model.loader import read_model_text
+from turbobearing.studies import sweep
+from turbobearing.studies.case import Case, Operation
+
+
+def load():
+    return "load average " + ", ".join(f"{x:.2f}" for x in os.getloadavg())
+
+
+def efficiency(a):
+    speeds = [60000.0 + k * 90000.0 / max(a.cases - 1, 1) for k in range(a.cases)]
+    tmp = Path(tempfile.mkdtemp())
+    quiet = lambda s: None  # noqa: E731
+    print(f"{a.cases} cases of tc-ffrb (short films), {a.duration} s each; before: {load()}")
+    sweep("tc-ffrb", [speeds[0]], tmp / "warm", duration=0.01, workers=0, figures=False, say=quiet)  # compile / load
+    t0 = time.perf_counter()
+    sweep("tc-ffrb", speeds, tmp / "serial", duration=a.duration, workers=0, figures=False, say=quiet)
+    serial = time.perf_counter() - t0
+    marks = []
+
+    def say(s):
+        marks.append((time.perf_counter(), s))
+
+    t0 = time.perf_counter()
+    sweep("tc-ffrb", speeds, tmp / "dask", duration=a.duration, workers=a.workers, figures=False, say=say)
+    total = time.perf_counter() - t0
+    start = next(t for t, s in marks if s.startswith("numba cache warm"))
+    end = max(t for t, s in marks if s.startswith("["))
+    cases = end - start
+    print(f"serial: {serial:.1f} s; dask, {a.workers} workers: {total:.1f} s in all, {cases:.1f} s from first submit "
+          f"to last result; speed-up {serial / cases:.2f}x (cases), {serial / total:.2f}x (whole call); after: {load()}")
+    shutil.rmtree(tmp, ignore_errors=True)
+
+
+def _one(text, speed, simulated, film=None):
+    from turbobearing.system.run import run_to_file
+
+    case = Case("bench", text, Operation(speed, simulated), film=film)
+    system = case.system()
+    with tempfile.TemporaryDirectory() as d:
+        t0 = time.perf_counter()
+        _, stats = run_to_file(system, d, progress=False)
+        return time.perf_counter() - t0, stats
+
+
+def cost(a):
+    text, _ = read_model_text("tc-ffrb-grooved")
+    variants = [("direct Reynolds inner 121x21, database outer", text, None),
+                ("direct Reynolds inner 61x11, database outer", text.replace("grid = [121, 21]", "grid = [61, 11]"), None),
+                ("database (grooves not modelled)", text, "database"),
+                ("short (grooves not modelled)", text, "short")]
+    case_s = 0.05 + 0.15
+    print(f"tc-ffrb-grooved at {a.speed:.0f} rpm, {a.simulated} s simulated per run; before: {load()}")
+    print("| films | wall per simulated s | seed 003 case (0.2 s) | whole study, 120 cases, on N = 1 / 2 / 16 / 120 workers |")
+    print("|---|---|---|---|")
+    for name, t, film in variants:
+        _one(t, a.speed, 2e-4, film)  # warm-up: compiles or loads the kernels
+        wall, stats = _one(t, a.speed, a.simulated, film)
+        per = wall / a.simulated
+        proj = [120 * per * case_s / n / 3600 for n in (1, 2, 16)] + [per * case_s / 3600]
+        print(f"| {name} | {per:.0f} s ({stats['steps']} steps) | {per * case_s / 60:.1f} min | "
+              + " / ".join(f"{h:.2f} h" for h in proj) + " |")
+    print(f"after: {load()}")
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("part", choices=("efficiency", "cost"))
+    ap.add_argument("--cases", type=int, default=10)
+    ap.add_argument("--duration", type=float, default=0.4)
+    ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--simulated", type=float, default=0.004)
+    ap.add_argument("--speed", type=float, default=130000.0)
+    a = ap.parse_args()
+    efficiency(a) if a.part == "efficiency" else cost(a)
+
+
+if __name__ == "__main__":
+    main()
