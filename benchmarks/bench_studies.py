@@ -9,8 +9,8 @@ both wall times, the speed-up of the case phase (first submit to last result) an
 (cluster start and worker imports included), and the load average before and after.
 
 ``cost``: one tc-ffrb-grooved case at ``--speed`` simulated for ``--simulated`` s (after a warm-up)
-with direct Reynolds inner films on 121 x 21 and 61 x 11 (outer films: the combined database) and with
-the fast films (database, short: they do not see the grooves); prints the wall time per simulated
+with direct Reynolds inner films on 121 x 21 and 61 x 11 (outer films: the combined database), and
+one tc-ffrb case with the fast films (database, short; they do not model axial grooves); prints the wall time per simulated
 second and the projection of seed 003's whole Monte Carlo study (60 samples x 2 speeds, 0.05 s
 settling + 0.15 s steady record per case) on N workers.
 """
@@ -71,12 +71,13 @@ def _one(text, speed, simulated, film=None):
 
 def cost(a):
     text, _ = read_model_text("tc-ffrb-grooved")
-    variants = [("direct Reynolds inner 121x21, database outer", text, None),
-                ("direct Reynolds inner 61x11, database outer", text.replace("grid = [121, 21]", "grid = [61, 11]"), None),
-                ("database (grooves not modelled)", text, "database"),
-                ("short (grooves not modelled)", text, "short")]
+    plain, _ = read_model_text("tc-ffrb")
+    variants = [("grooved, direct Reynolds inner 121x21, database outer", text, None),
+                ("grooved, direct Reynolds inner 61x11, database outer", text.replace("grid = [121, 21]", "grid = [61, 11]"), None),
+                ("tc-ffrb (no grooves), database films", plain, "database"),
+                ("tc-ffrb (no grooves), short films", plain, "short")]
     case_s = 0.05 + 0.15
-    print(f"tc-ffrb-grooved at {a.speed:.0f} rpm, {a.simulated} s simulated per run; before: {load()}")
+    print(f"at {a.speed:.0f} rpm, {a.simulated} s simulated per run; before: {load()}")
     print("| films | wall per simulated s | seed 003 case (0.2 s) | whole study, 120 cases, on N = 1 / 2 / 16 / 120 workers |")
     print("|---|---|---|---|")
     for name, t, film in variants:

@@ -209,6 +209,13 @@ def test_a_rerun_skips_finished_cases_and_rebuilds_the_summary(serial_sweep, tmp
 
 def test_cli_sweep_and_montecarlo(tmp_path):
     from turbobearing.cli import main
+    from turbobearing.cli.study import speed_range
+
+    assert speed_range("50000:150000:10000") == [50000.0 + 10000.0 * k for k in range(11)]
+    assert speed_range("60000,130000") == [60000.0, 130000.0]
+    for bad in ("150000:50000:10000", "5e4:1e5:0", "a:b:c"):
+        with pytest.raises(ParameterError):
+            speed_range(bad)
 
     assert main(["sweep", "jeffcott-ffrb", "--speeds", "50000:90000:20000", "--duration", "0.004", "--settle", "0.002",
                  "--out", str(tmp_path / "s"), "--workers", "0"]) == 0

@@ -55,7 +55,9 @@ def _fixed(data, settings: dict | None) -> tuple[dict, dict]:
     out, shown = {}, {}
     for path, value in (settings or {}).items():
         v = check_range(f"--set {path}", value)
-        for p in ov.resolve(data, path):
+        params = ov.resolve(data, path)
+        ov.check_grooves_modelled(data, params, f"--set {path}")
+        for p in params:
             out[p.name] = v
         shown[path] = v
     return out, shown
@@ -104,7 +106,7 @@ def _check_directory(out: Path, cases: list[Case]) -> None:
         if rec is None:
             continue
         stored = case_dir(out, c.name) / MODEL
-        if not stored.exists() or stored.read_text() != c.model_file():
+        if stored.exists() and stored.read_text() != c.model_file():
             raise ParameterError(f"{out} holds another study: case {c.name} was run with other inputs "
                                  f"({stored} differs); give another --out or remove that directory")
 

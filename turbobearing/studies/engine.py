@@ -5,9 +5,9 @@ scheduler address is given: any Dask cluster (dask-jobqueue, Kubernetes, ``dask 
 ``dask worker`` by hand) runs the same cases. The workers must import the same turbobearing and see
 the study directory and the numba cache (``TURBOBEARING_CACHE``) on a shared disk.
 
-Before the fan-out one worker runs a very short simulation of the first case, which compiles the
-numba kernels into the cache once; the other workers then load them instead of each compiling the
-same code at the same time. A case whose worker dies (killed, out of memory) is rescheduled by the
+Before the fan-out every worker imports what a case needs (at once), then one worker runs a very short
+simulation of the first case, which compiles the numba kernels into the cache once; the other workers
+then load them instead of each compiling the same code at the same time. A case whose worker dies (killed, out of memory) is rescheduled by the
 scheduler on another worker (``distributed.scheduler.allowed-failures`` times), an exception in the
 task machinery is retried ``retries`` times; ``run_case`` itself turns model and integration errors
 into failed cases, so those are not retried.
@@ -44,6 +44,14 @@ def warm_cache(case: Case) -> float:
     return time.perf_counter() - t0
 
 
+def import_case_modules() -> None:
+    """What a case imports (rotor, bearings, films, integrators, post-processing): on every worker at
+    once, before the cases, so no case waits for its worker's imports."""
+    import turbobearing.post.steady  # noqa: F401
+    import turbobearing.system.assembly  # noqa: F401
+    import turbobearing.system.run  # noqa: F401
+
+
 def _client(scheduler, workers, say):
     if scheduler:
         client = Client(scheduler)
@@ -63,8 +71,12 @@ def run_distributed(cases: list[Case], root, scheduler=None, workers=None, retri
     client, cluster = _client(scheduler, workers, say)
     try:
         if cases:
-            wall = client.submit(warm_cache, cases[0], pure=False).result()
-            say(f"numba cache warm ({wall:.1f} s on one worker)")
+            client.run(import_case_modules)
+            try:
+                wall = client.submit(warm_cache, cases[0], pure=False).result()
+                say(f"numba cache warm ({wall:.1f} s on one worker)")
+            except Exception as exc:  # e.g. the first case is invalid: it fails as a case below, with its reason
+                say(f"numba cache warm-up skipped ({type(exc).__name__}: {exc}); the workers compile as they go")
         futures = {client.submit(run_case, c, str(root), key=f"case-{c.name}-{os.urandom(4).hex()}", pure=False,
                                  retries=retries): c for c in cases}
         records = {}
