@@ -19,6 +19,10 @@ _EXPORTS = {
     "Tribology": "tribology", "tribology": "tribology",
     "Windows": "windows", "revolution_windows": "windows",
     "summary": "summary", "format_summary": "summary",
+    "SteadyResults": "steady", "steady_rows": "steady", "steady_spectrum": "steady",
+    "SpeedSpectra": "speed_spectra", "speed_spectra": "speed_spectra",
+    "Correlation": "correlation", "correlation": "correlation", "pearson": "correlation",
+    "Contour": "contour", "contour": "contour",
 }
 
 __all__ = sorted(_EXPORTS)
