@@ -44,7 +44,7 @@ from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 PACKAGE = "turbobearing"
-PACKAGE_EXCLUDE = {"cli", "__main__.py", "__pycache__"}
+PACKAGE_EXCLUDE = {"cli", "fmu", "__main__.py", "__pycache__"}
 FMU_SRC = HERE / "fmu_src"
 
 #: FMU (model identifier = class name) -> module in fmu_src
@@ -181,12 +181,12 @@ def code_tag() -> str:
     h = hashlib.sha256()
     h.update(SHIM.encode())
     h.update(IMPORT_RE.pattern.encode())
-    for root, excl in ((HERE / PACKAGE, PACKAGE_EXCLUDE), (FMU_SRC, set())):
+    for root, excl in ((HERE / PACKAGE, PACKAGE_EXCLUDE - {"fmu"}), (FMU_SRC, set())):
         for f in sorted(root.rglob("*")):
             rel = f.relative_to(root)
             if f.is_dir() or any(p in excl for p in rel.parts) or "__pycache__" in rel.parts:
                 continue
-            if f.suffix in (".py", ".toml"):
+            if f.suffix in (".py", ".toml", ".c"):
                 h.update(str(rel).encode())
                 h.update(f.read_bytes())
     return h.hexdigest()[:10]
@@ -214,6 +214,8 @@ def build_one(name: str, dest: Path, model_text: str, keep_stage: bool = False) 
         r = subprocess.run(cmd, cwd=stage, capture_output=True, text=True)
         if r.returncode != 0 or not out.exists():
             raise SystemExit(f"pythonfmu build failed for {name}:\n{r.stdout}\n{r.stderr}")
+        from turbobearing.fmu.front import install_front
+        install_front(out, name)
         return out
     finally:
         if not keep_stage:

@@ -17,10 +17,7 @@ import pytest
 
 pytest.importorskip("pythonfmu")
 pytest.importorskip("fmpy")
-sys.path.insert(0, str(Path(__file__).resolve().parent))
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
-
-from test_fmu_build import built_fmus  # noqa: E402
 
 from turbobearing.cosim.run import cosimulate, operation_values  # noqa: E402
 from turbobearing.cosim.slaves import CosimError  # noqa: E402
@@ -32,12 +29,12 @@ RPM, T = 20000.0, 0.02
 
 
 @pytest.fixture(scope="module")
-def setup():
+def setup(fmus):
     model = load_model("tc-ffrb")
     w = RPM * math.pi / 30
     prof = dataclasses.replace(model.operation, speed_start=w, speed_end=w, duration=1.0)
     ref = simulate(AssembledSystem(model, prof), T, rtol=1e-6, sample_rate=200e3)
-    return model, built_fmus(), ref
+    return model, fmus, ref
 
 
 def _compare(rec, ref):

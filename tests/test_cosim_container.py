@@ -10,9 +10,7 @@ each signal's largest value, is rounding level: it holds for the measured 0 and 
 
 from __future__ import annotations
 
-import sys
 import zipfile
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -20,9 +18,6 @@ import pytest
 pytest.importorskip("pythonfmu")
 fmpy = pytest.importorskip("fmpy")
 pytest.importorskip("fmu_manipulation_toolbox")
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-from test_fmu_build import built_fmus  # noqa: E402
 
 from turbobearing.cosim.container import make_container  # noqa: E402
 from turbobearing.cosim.master import Master  # noqa: E402
@@ -37,16 +32,16 @@ RECORD = ["rotor.compressor_nose.x", "rotor.compressor_nose.y", "turbine.ring.sp
 ROUNDING = 1e-12
 
 
-def _system(method):
-    return system_for_model(load_model("tc-ffrb"), built_fmus(), H, method, operation_values(30000, 30000, 1.0))
+def _system(fmus, method):
+    return system_for_model(load_model("tc-ffrb"), fmus, H, method, operation_values(30000, 30000, 1.0))
 
 
 @pytest.fixture(scope="module")
-def ours():
+def ours(fmus):
     """Our master's runs (in process: the same components, no FMI), per method."""
     out = {}
     for method in ("jacobi", "gauss-seidel"):
-        with Master(_system(method), inprocess=True) as m:
+        with Master(_system(fmus, method), inprocess=True) as m:
             out[method] = m.run(STOP, RECORD)
     return out
 
@@ -64,10 +59,10 @@ def _deviation(a, b):
 
 
 @pytest.mark.parametrize("fmi", [2, 3])
-def test_container_runs_in_fmpy_and_equals_our_jacobi(tmp_path, ours, fmi):
+def test_container_runs_in_fmpy_and_equals_our_jacobi(tmp_path, fmus, ours, fmi):
     from fmpy.validation import validate_fmu
 
-    system = _system("jacobi")
+    system = _system(fmus, "jacobi")
     path = make_container(system, tmp_path / f"tc-ffrb_fmi{fmi}.fmu", fmi=fmi)
     assert validate_fmu(str(path)) == []
     md = fmpy.read_model_description(str(path))
@@ -89,17 +84,17 @@ def test_container_runs_in_fmpy_and_equals_our_jacobi(tmp_path, ours, fmi):
     assert abs(theirs[-1, 4] / (30000 * np.pi / 30) - 1) < 1e-3
 
 
-def test_sequential_container_equals_our_gauss_seidel(tmp_path, ours):
-    path = make_container(_system("gauss-seidel"), tmp_path / "tc_gs.fmu", fmi=2)
+def test_sequential_container_equals_our_gauss_seidel(tmp_path, fmus, ours):
+    path = make_container(_system(fmus, "gauss-seidel"), tmp_path / "tc_gs.fmu", fmi=2)
     _, theirs = _run_container(path)
     assert np.all(_deviation(theirs, ours["gauss-seidel"][1]) <= ROUNDING)
     # the sequential mode is in effect: Gauss-Seidel is not Jacobi
     assert _deviation(theirs, ours["jacobi"][1])[0] > 1e-4  # measured 4.3e-3
 
 
-def test_container_refuses_what_it_cannot_do(tmp_path):
+def test_container_refuses_what_it_cannot_do(tmp_path, fmus):
     for method in ("implicit", "interface"):
         with pytest.raises(ParameterError, match="implicit and interface couplings need"):
-            make_container(_system(method), tmp_path / "x.fmu")
+            make_container(_system(fmus, method), tmp_path / "x.fmu")
     with pytest.raises(ParameterError, match="FMI 2 or FMI 3"):
-        make_container(_system("jacobi"), tmp_path / "x.fmu", fmi=1)
+        make_container(_system(fmus, "jacobi"), tmp_path / "x.fmu", fmi=1)

@@ -3,8 +3,6 @@
 from __future__ import annotations
 
 import math
-import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -12,9 +10,6 @@ import pytest
 pytest.importorskip("pythonfmu")
 pytest.importorskip("fmpy")
 libcosim = pytest.importorskip("libcosimpy")
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-from test_fmu_build import built_fmus  # noqa: E402
 
 from turbobearing.cosim.master import Master  # noqa: E402
 from turbobearing.cosim.model_system import system_for_model  # noqa: E402
@@ -24,14 +19,14 @@ from turbobearing.model.loader import load_model  # noqa: E402
 NS = 1_000_000_000  # libcosim times are int64 nanoseconds
 
 
-def test_libcosim_runs_rotor_and_two_bearings_from_our_ssd(tmp_path):
+def test_libcosim_runs_rotor_and_two_bearings_from_our_ssd(tmp_path, fmus):
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimObserver import CosimObserver
 
     model = load_model("tc-ffrb")
     h, stop = 1e-5, 2e-3
-    system = system_for_model(model, built_fmus(), h, "jacobi", operation_values(30000, 30000, 1.0))
+    system = system_for_model(model, fmus, h, "jacobi", operation_values(30000, 30000, 1.0))
     ssd = system.to_ssd(tmp_path / "SystemStructure.ssd")
     log_output_level(CosimLogLevel.WARNING)
     ex = CosimExecution.from_ssp_file(ssp_path=str(ssd))

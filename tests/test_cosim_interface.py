@@ -16,10 +16,7 @@ import numpy as np
 import pytest
 
 pytest.importorskip("fmpy")
-sys.path.insert(0, str(Path(__file__).resolve().parent))
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
-
-from test_fmu_build import built_fmus  # noqa: E402
 
 from turbobearing.cosim import interface_model as IM  # noqa: E402
 from turbobearing.cosim.master import Master  # noqa: E402
@@ -84,11 +81,11 @@ def test_local_model_reproduces_the_journal_acceleration_and_its_rate(model):
 
 
 @pytest.fixture(scope="module")
-def setup(model):
+def setup(model, fmus):
     w = RPM * math.pi / 30
     prof = dataclasses.replace(model.operation, speed_start=w, speed_end=w, duration=1.0)
     ref = simulate(AssembledSystem(model, prof), T, rtol=1e-6, sample_rate=200e3)
-    return built_fmus(), ref
+    return fmus, ref
 
 
 def test_interface_coupling_within_one_percent_where_jacobi_is_unstable(model, setup):

@@ -2,16 +2,11 @@
 
 from __future__ import annotations
 
-import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 pytest.importorskip("fmpy")
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-from test_fmu_build import built_fmus  # noqa: E402
 
 from turbobearing.cosim.master import Master  # noqa: E402
 from turbobearing.cosim.model_system import system_for_model  # noqa: E402
@@ -23,8 +18,8 @@ RECORD = ["rotor.compressor_nose.x", "turbine.ring.speed"]
 
 
 @pytest.fixture(scope="module")
-def system():
-    return system_for_model(load_model("tc-ffrb"), built_fmus(), H, "jacobi", operation_values(30000, 30000, 1.0))
+def system(fmus):
+    return system_for_model(load_model("tc-ffrb"), fmus, H, "jacobi", operation_values(30000, 30000, 1.0))
 
 
 def test_communication_points_are_counted_not_summed(system):
@@ -82,14 +77,14 @@ def test_rotor_outputs_follow_its_parameters_in_initialisation_mode():
     assert in_init == after
 
 
-def test_a_wiring_error_closes_the_fmus_already_loaded(monkeypatch):
+def test_a_wiring_error_closes_the_fmus_already_loaded(monkeypatch, fmus):
     from turbobearing.cosim import master as M
     from turbobearing.cosim.slaves import CosimError
 
     closed = []
     orig = M.FmuSlave.close
     monkeypatch.setattr(M.FmuSlave, "close", lambda self: (closed.append(self.name), orig(self)))
-    system = system_for_model(load_model("tc-ffrb"), built_fmus(), H, "jacobi")
+    system = system_for_model(load_model("tc-ffrb"), fmus, H, "jacobi")
     system.connect("rotor.shaft.speed", "turbine.no.such.input")
     with pytest.raises(CosimError, match="no.such.input"):
         Master(system)

@@ -23,16 +23,12 @@ import math
 import subprocess
 import sys
 import uuid
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 pytest.importorskip("pythonfmu")
 pytest.importorskip("fmpy")
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-from test_fmu_build import built_fmus  # noqa: E402
 
 from turbobearing.cosim.master import Master  # noqa: E402
 from turbobearing.cosim.model_system import system_for_model  # noqa: E402
@@ -126,8 +122,8 @@ def engine_fmu(tmp_path_factory):
     return d / "EngineBlock.fmu"
 
 
-def _system(engine_fmu=None, **engine):
-    system = system_for_model(load_model("tc-ffrb"), built_fmus(), H, "implicit", operation_values(30000, 30000, 1.0))
+def _system(fmus, engine_fmu=None, **engine):
+    system = system_for_model(load_model("tc-ffrb"), fmus, H, "implicit", operation_values(30000, 30000, 1.0))
     if engine_fmu is not None:
         system.add_component("engine", engine_fmu, **engine)
         for i, b in enumerate(BEARINGS, 1):
@@ -152,13 +148,13 @@ def _run(system, record):
 
 
 @pytest.fixture(scope="module")
-def runs(engine_fmu):
-    out = {"still": _run(_system(), RECORD)}
+def runs(fmus, engine_fmu):
+    out = {"still": _run(_system(fmus), RECORD)}
     with_block = RECORD + ["engine.housing.y"]
     shake = {"engine.amplitude_N": AMPLITUDE, "engine.frequency_Hz": F_ENGINE}
-    out["shaken"] = _run(_system(engine_fmu, **_mounts(), **shake), with_block)
-    out["heavy"] = _run(_system(engine_fmu, **_mounts(1e4), **shake), with_block)
-    resting = _system(engine_fmu, **_mounts(), **{"engine.amplitude_N": 0.0})
+    out["shaken"] = _run(_system(fmus, engine_fmu, **_mounts(), **shake), with_block)
+    out["heavy"] = _run(_system(fmus, engine_fmu, **_mounts(1e4), **shake), with_block)
+    resting = _system(fmus, engine_fmu, **_mounts(), **{"engine.amplitude_N": 0.0})
     y0 = -_weight(resting) / _mounts()["stiffness_N_per_m"]  # static deflection under the turbocharger
     resting.components["engine"].start_values["init.y_m"] = y0
     out["resting"] = _run(resting, with_block) + (y0,)
@@ -189,13 +185,13 @@ def test_housing_motion_puts_the_engine_frequency_into_the_bearing_forces(runs):
     assert _amplitude(t, shaken["engine.housing.y"], F_ENGINE) == pytest.approx(expected, rel=0.2)
 
 
-def test_engine_block_carries_the_turbocharger(runs):
+def test_engine_block_carries_the_turbocharger(fmus, runs):
     """Newton's third law through the coupling: started at its static deflection under the weight the
     bearings hand on, the block stays there (a reversed or lost housing force would move it by
     about twice the deflection), and the housing forces add up to that weight."""
     t, resting, _, y0 = runs["resting"]
     _, still, _ = runs["still"]
-    system = _system()
+    system = _system(fmus)
     weight = _weight(system)
     total = resting["turbine.housing_force.y"] + resting["compressor.housing_force.y"]
     assert np.mean(total) == pytest.approx(-weight, rel=0.02)  # measured 0.2 %

@@ -10,16 +10,12 @@ from __future__ import annotations
 import dataclasses
 import math
 import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 pytest.importorskip("pythonfmu")
 fmpy = pytest.importorskip("fmpy")
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-from test_fmu_build import built_fmus  # noqa: E402
 
 from turbobearing.cosim.master import Master  # noqa: E402
 from turbobearing.cosim.system import System  # noqa: E402
@@ -40,10 +36,9 @@ def one_block(fmus):
     return s
 
 
-def test_system_fmu_validates_and_equals_the_monolithic_run():
+def test_system_fmu_validates_and_equals_the_monolithic_run(fmus):
     from fmpy.validation import validate_fmu
 
-    fmus = built_fmus()
     path = fmus / "TurbochargerSystem.fmu"
     assert validate_fmu(str(path)) == []
     names = {v.name for v in fmpy.read_model_description(str(path)).modelVariables}
@@ -87,12 +82,11 @@ def test_displaced_housings_carry_the_rotor_with_them():
     assert np.allclose(moved[2:], still[2:], rtol=0.02, atol=0.02)
 
 
-def test_cosim_command_runs_the_system_fmu_into_a_results_file(tmp_path):
+def test_cosim_command_runs_the_system_fmu_into_a_results_file(tmp_path, fmus):
     import subprocess
 
     from turbobearing.results import Results
 
-    fmus = built_fmus()
     out = tmp_path / "cw"
     r = subprocess.run([sys.executable, "-m", "turbobearing", "cosim", "tc-ffrb", "--whole", "--fmus", str(fmus),
                         "--step", "1e-4", "--duration", "0.005", "--from", str(RPM), "--to", str(RPM), "--out", str(out)],

@@ -1,15 +1,12 @@
 """The FMUs: build, modelDescription (units, dependencies, state support), bad input, exact FMU state.
 
-The FMUs are built once per code version into a temporary folder shared by the FMU/co-simulation
-test files (``built_fmus``); numba's cache and the FMUs' stable package copy live in the user cache
-(``~/.cache/turbobearing``), so a second test run compiles nothing.
+The FMUs come from the ``fmus`` fixture (tests/conftest.py: built once per code version). What a host
+can do wrong, case by case, is in test_fmu_host_safety.py.
 """
 
 from __future__ import annotations
 
 import math
-import sys
-import tempfile
 import zipfile
 from pathlib import Path
 
@@ -20,22 +17,6 @@ REPO = Path(__file__).resolve().parents[1]
 
 pytest.importorskip("pythonfmu")
 fmpy = pytest.importorskip("fmpy")
-
-
-def built_fmus() -> Path:
-    """Folder with BeamRotor.fmu and FloatingRingBearing.fmu of the current code (built if missing)."""
-    sys.path.insert(0, str(REPO))
-    import build_fmu
-
-    dest = Path(tempfile.gettempdir()) / f"turbobearing-test-fmus-{build_fmu.code_tag()}"
-    if not all((dest / f"{n}.fmu").is_file() for n in build_fmu.FMUS):
-        build_fmu.build_all(dest, check=False)
-    return dest
-
-
-@pytest.fixture(scope="module")
-def fmus():
-    return built_fmus()
 
 
 def _slave(path, name="b"):
@@ -103,7 +84,7 @@ def test_bearing_fmu_bad_inputs_give_discard_naming_the_variable(fmus):
     f.setReal([vr["journal.y"]], [-5e-6])
     with pytest.raises(FMICallException) as e:  # journal.x, vx, vy, shaft.speed never set
         f.doStep(0.0, 1e-5)
-    assert e.value.status == 2 and "required input journal.x was never set" in msgs[-1]
+    assert e.value.status == 3 and "required input journal.x was never set" in msgs[-1]
     _set_kin(f, vr)
     f.doStep(0.0, 1e-5)  # the host survived and the FMU steps once the inputs are there
     f.setReal([vr["housing.vx"]], [float("nan")])
@@ -130,17 +111,19 @@ def test_bearing_fmu_bad_inputs_give_discard_naming_the_variable(fmus):
     f.freeInstance()
 
 
-def test_bearing_parameter_out_of_range_reported_at_first_step(fmus):
+def test_bearing_parameter_out_of_range_is_an_error_of_the_initialisation(fmus):
     from fmpy.fmi1 import FMICallException
     f, vr, msgs, md = _slave(fmus / "FloatingRingBearing.fmu")
     f.setupExperiment(startTime=0.0)
     f.enterInitializationMode()
     f.setReal([vr["inner.clearance_um"]], [-3.0])
-    f.exitInitializationMode()
+    with pytest.raises(FMICallException) as e:
+        f.exitInitializationMode()
+    assert e.value.status == 3 and "clearance_um" in msgs[-1] and "-3" in msgs[-1]
     _set_kin(f, vr)
-    with pytest.raises(FMICallException):
+    with pytest.raises(FMICallException) as e:
         f.doStep(0.0, 1e-5)
-    assert "clearance_um" in msgs[-1] and "-3" in msgs[-1]
+    assert e.value.status == 3 and "not initialised" in msgs[-1]
 
 
 def test_fmu_state_rollback_and_serialisation_are_exact(fmus):
@@ -176,6 +159,8 @@ def test_fmu_state_rollback_and_serialisation_are_exact(fmus):
 @pytest.mark.parametrize("name", ["FloatingRingBearing", "BeamRotor"])
 def test_fmu_readme_lists_the_variables_as_built(name):
     # the table is generated (python build_fmu.py --variables NAME); a variable added without it fails here
+    import sys
+    sys.path.insert(0, str(REPO))
     import build_fmu
     readme = (REPO / "fmu_src" / "README.md").read_text(encoding="utf-8")
     assert build_fmu.variable_table(name) in readme

@@ -63,7 +63,8 @@ class BearingComponent(Component):
     """Shared adapter of every bearing kind (subclasses: ``kind``, ``_initial_state``, ``_geometry_check``)."""
 
     kind = ""  # model-file bearing kind this component adapts
-    state_attributes = ("y", "h_int", "kin_eval", "state_ready", "work", "h_if", "work_if", "mean")
+    state_attributes = ("y", "h_int", "kin_eval", "state_ready", "start_kin", "work", "h_if", "work_if", "mean")
+    restore_attributes = ("y", "h_int", "h_if", "kin_eval", "mean", "state_ready", "start_kin")
 
     def __init__(self, model_source: str, bearing_name: str | None = None):
         super().__init__()
@@ -108,6 +109,7 @@ class BearingComponent(Component):
         self.mean = np.full(2, np.nan)  # no step yet
         self.kin_eval = np.zeros(N_KIN)
         self.state_ready = False
+        self.start_kin = None
 
     def _declare_extra_parameters(self, model) -> None:
         """Kind-specific parameters (initial conditions)."""
@@ -146,17 +148,23 @@ class BearingComponent(Component):
         self.work_if = I.new_rosw_work(self.jm.y.size)
         self.mean = np.full(2, np.nan)
         self.state_ready = False
+        self.start_kin = None
         self.kin_eval[:] = self.v[self.kin_vrs]
 
     def _ensure_state(self) -> None:
         # the initial state needs the inputs at the start (shaft speed), which a host sets after leaving
-        # the initialisation mode: so it is made at the first use, from the inputs of that moment
-        if not self.state_ready:
-            kin = self.v[self.kin_vrs]
-            self.y[0] = 0.0
-            self.y[1] = kin[4]
-            self.y[2:] = self._initial_state(kin)
-            self.state_ready = True
+        # the initialisation mode: until the first step it follows the inputs (outputs read before the
+        # host set them do not fix the start), the first step fixes it
+        if self.state_ready:
+            return
+        kin = self.v[self.kin_vrs]
+        if self.start_kin is not None and np.array_equal(kin, self.start_kin):
+            return
+        state = self._initial_state(kin)
+        self.y[0] = 0.0
+        self.y[1] = kin[4]
+        self.y[2:] = state
+        self.start_kin = kin.copy()
 
     def _initial_state(self, kin) -> np.ndarray:
         return self.bearing.initial_state()
@@ -187,6 +195,7 @@ class BearingComponent(Component):
     # ------------------------------------------------------------------ step
     def _step(self, t: float, h: float) -> None:
         self._ensure_state()
+        self.state_ready = True
         kin = self.v[self.kin_vrs]
         self._geometry_check(kin)
         signals = self.v[self.if_vrs]

@@ -14,6 +14,13 @@ same with and without FMI.
 * ``initialize()`` (exit of the initialisation mode) builds the library objects from the parameters;
   ``step(t, h)`` checks the step and the inputs, then calls ``_step``. Every user-caused problem is a
   ``TurbobearingError`` whose message names the variable.
+* Host access is checked per value reference, as an FMU must (Reference-FMUs' ``setFloat64``): an
+  unknown value reference, writing an output, writing a fixed parameter after initialisation, or a
+  Real/Integer mix-up is a ``CosimUsageError`` and changes nothing. A failed step leaves the values and
+  the ``restore_attributes`` as they were before it (outputs keep their last good values); a failed
+  refresh of a lazy output group leaves its outputs as they were.
+* ``CosimUsageError`` (the host broke the calling rules: nothing to retry) and ``CosimInputError`` (the
+  inputs or parameters cannot be used) tell the FMU which status to return (Error or Discard).
 """
 
 from __future__ import annotations
@@ -21,6 +28,7 @@ from __future__ import annotations
 import copy
 import math
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -28,7 +36,24 @@ from turbobearing.errors import ParameterError, TurbobearingError
 
 
 class CosimInputError(TurbobearingError):
-    """A host gave a component an input it cannot use (unset, not finite, outside the geometry)."""
+    """A host gave a component an input it cannot use (not finite, outside the geometry)."""
+
+
+class CosimUsageError(CosimInputError):
+    """A host broke the calling rules (unknown value reference, an output or a fixed parameter written,
+    a required input never set, a step before initialisation or of size <= 0): retrying cannot help."""
+
+
+class _Access(NamedTuple):
+    """What a list of value references touches (cached per list: hosts ask for the same lists)."""
+
+    vrs: np.ndarray
+    groups: tuple[int, ...]  # lazily refreshed output groups among them
+    any_input: bool
+    first_output: int  # first output among them, -1 if none
+    first_parameter: int
+    first_integer: int
+    first_real: int
 
 
 @dataclass
@@ -57,6 +82,8 @@ class Component:
     #: outputs follow the parameters already in initialisation mode: a host may read them there and pass
     #: them on before the first step (libcosim does; the bearings build their start state from them)
     outputs_in_init: bool = False
+    #: attributes (arrays or numbers) a failed step puts back as they were before it, besides ``v``
+    restore_attributes: tuple[str, ...] = ()
 
     def __init__(self):
         self.vars: list[Var] = []
@@ -98,6 +125,9 @@ class Component:
         self.input_vrs = np.array([i for i, x in enumerate(self.vars) if x.causality == "input"], dtype=np.int64)
         self.output_vrs = np.array([i for i, x in enumerate(self.vars) if x.causality == "output"], dtype=np.int64)
         self.param_vrs = np.array([i for i, x in enumerate(self.vars) if x.causality == "parameter"], dtype=np.int64)
+        self.is_output = np.array([x.causality == "output" for x in self.vars])
+        self.is_parameter = np.array([x.causality == "parameter" for x in self.vars])
+        self.is_integer = np.array([x.type == "Integer" for x in self.vars])
         # outputs checked finite after a step: those outside groups and those of the checked groups
         self._checked_outputs = np.array([i for i in self.output_vrs
                                           if self.group_of[i] < 0 or self.group_of[i] in self.checked_groups],
@@ -113,21 +143,41 @@ class Component:
         return {n: float(self.v[self.index[n]]) for n in names}
 
     # ------------------------------------------------------------------ host access
-    def set(self, vrs, values) -> None:
-        vrs, _, any_input = self._access(vrs)
-        self.write(vrs, values, any_input)
+    def set(self, vrs, values, type_name: str | None = None) -> None:
+        """Host write: every value reference checked first (nothing is written if one is refused)."""
+        acc = self.access(vrs, type_name)
+        if acc.first_output >= 0:
+            raise CosimUsageError(f"{self.vars[acc.first_output].name} is an output: a host cannot set it")
+        if acc.first_parameter >= 0 and self.initialized:
+            raise CosimUsageError(f"parameter {self.vars[acc.first_parameter].name} is fixed after the "
+                                  "initialisation mode: set it before exitInitializationMode")
+        self.write(acc.vrs, values, acc.any_input)
 
-    def _access(self, vrs):
-        """(vrs as an array, their lazily refreshed groups, whether one is an input), kept per list of
-        value references: an FMI host asks for the same lists every communication step."""
+    def access(self, vrs, type_name: str | None = None) -> _Access:
+        """What ``vrs`` touch, kept per list of value references (an FMI host asks for the same lists
+        every communication step). ``type_name`` "Real"/"Integer": the FMI function's type, checked."""
         key = tuple(vrs)
-        hit = self._access_cache.get(key)
-        if hit is None:
+        acc = self._access_cache.get(key)
+        if acc is None:
+            n = len(self.vars)
+            bad = [vr for vr in key if not (isinstance(vr, (int, np.integer)) and 0 <= vr < n)]
+            if bad:
+                raise CosimUsageError(f"no variable has value reference {bad[0]} (value references are 0 ... {n - 1})")
             if len(self._access_cache) > 256:  # a host that asks for ever new lists
                 self._access_cache.clear()
             arr = np.asarray(key, dtype=np.int64)
-            hit = self._access_cache[key] = (arr, self.groups_of(arr), bool(self.is_input[arr].any()))
-        return hit
+
+            def first(mask):
+                hit = np.flatnonzero(mask[arr])
+                return int(arr[hit[0]]) if hit.size else -1
+            acc = self._access_cache[key] = _Access(arr, self.groups_of(arr), bool(self.is_input[arr].any()),
+                                                    first(self.is_output), first(self.is_parameter),
+                                                    first(self.is_integer), first(~self.is_integer))
+        if type_name == "Real" and acc.first_integer >= 0:
+            raise CosimUsageError(f"{self.vars[acc.first_integer].name} is an Integer variable (use the Integer functions)")
+        if type_name == "Integer" and acc.first_real >= 0:
+            raise CosimUsageError(f"{self.vars[acc.first_real].name} is a Real variable (use the Real functions)")
+        return acc
 
     def write(self, vrs: np.ndarray, values, any_input: bool) -> None:
         """``set`` with the value references as an array and whether one of them is an input known."""
@@ -140,9 +190,9 @@ class Component:
         for g in range(self._n_groups):
             self.stale[g] = True
 
-    def get(self, vrs) -> list[float]:
-        arr, groups, _ = self._access(vrs)
-        return self.read(arr, groups).tolist()
+    def get(self, vrs, type_name: str | None = None) -> list[float]:
+        acc = self.access(vrs, type_name)
+        return self.read(acc.vrs, acc.groups).tolist()
 
     def groups_of(self, vrs: np.ndarray) -> tuple[int, ...]:
         """The lazily refreshed output groups among ``vrs`` (a reader computes them once)."""
@@ -155,9 +205,16 @@ class Component:
         if self.initialized:
             for g in groups:
                 if self.stale[g]:
+                    self._check_finite_inputs()
                     self._refresh(g)
                     self.stale[g] = False
         return self.v[vrs]
+
+    def _check_finite_inputs(self) -> None:
+        vals = self.v[self.input_vrs]
+        if not np.isfinite(vals).all():
+            i = self.input_vrs[np.argmax(~np.isfinite(vals))]
+            raise CosimInputError(f"input {self.vars[i].name} = {self.v[i]} is not finite")
 
     # ------------------------------------------------------------------ lifecycle
     def check_parameters(self) -> None:
@@ -206,39 +263,73 @@ class Component:
         unset = ~self.was_set[self.required_inputs]
         if unset.any():
             i = self.required_inputs[np.argmax(unset)]
-            raise CosimInputError(f"required input {self.vars[i].name} was never set by the host (is it connected?)")
-        vals = self.v[self.input_vrs]
-        if not np.isfinite(vals).all():
-            i = self.input_vrs[np.argmax(~np.isfinite(vals))]
-            raise CosimInputError(f"input {self.vars[i].name} = {self.v[i]} is not finite")
+            raise CosimUsageError(f"required input {self.vars[i].name} was never set by the host (is it connected?)")
+        self._check_finite_inputs()
 
     def step(self, t: float, h: float) -> None:
         if not self.initialized:
-            raise CosimInputError("the component is not initialised (exitInitializationMode was not called or failed)")
+            raise CosimUsageError("the component is not initialised (exitInitializationMode was not called or failed)")
         if not (h > 0.0) or not math.isfinite(h):
-            raise CosimInputError(f"communication step size h = {h} s must be a positive finite number")
+            raise CosimUsageError(f"communication step size h = {h} s must be a positive finite number")
         if not math.isfinite(t):
-            raise CosimInputError(f"communication point t = {t} s is not finite")
+            raise CosimUsageError(f"communication point t = {t} s is not finite")
         self.check_inputs()
-        self._step(float(t), float(h))
+        saved = self._save_for_step()
+        try:
+            self._step(float(t), float(h))
+            # outputs must be finite: refresh the cheap groups now (the rest is checked when read)
+            for g in self.checked_groups:
+                self._refresh(g)
+            vals = self.v[self._checked_outputs]
+            if not np.isfinite(vals).all():
+                i = self._checked_outputs[np.argmax(~np.isfinite(vals))]
+                raise TurbobearingError(f"output {self.vars[i].name} became {self.v[i]} at t = {t + h:.9g} s")
+        except BaseException:
+            self._restore_after_step(saved)
+            raise
         self.time = t + h
         self._inputs_changed()
-        # outputs must be finite: refresh the cheap groups now (the rest is checked when read)
         for g in self.checked_groups:
-            self._refresh(g)
             self.stale[g] = False
-        vals = self.v[self._checked_outputs]
-        if not np.isfinite(vals).all():
-            i = self._checked_outputs[np.argmax(~np.isfinite(vals))]
-            raise TurbobearingError(f"output {self.vars[i].name} became {self.v[i]} at t = {t + h:.9g} s")
+
+    def _save_for_step(self):
+        out = [self.v.copy()]
+        for n in self.restore_attributes:
+            x = getattr(self, n)
+            out.append(x.copy() if isinstance(x, np.ndarray) else x)
+        return out
+
+    def _restore_after_step(self, saved) -> None:
+        self.v[:] = saved[0]
+        for n, x in zip(self.restore_attributes, saved[1:]):
+            cur = getattr(self, n)
+            if isinstance(cur, np.ndarray) and isinstance(x, np.ndarray) and cur.shape == x.shape:
+                cur[...] = x  # in place: packed systems hold views of some arrays
+            else:
+                setattr(self, n, x)
+        self._inputs_changed()
 
     # ------------------------------------------------------------------ state
+    def layout(self) -> list:
+        """What a state must have been taken from: this class with these variables."""
+        return [type(self).__name__, len(self.vars), len(self.stale)]
+
     def get_state(self) -> dict:
-        return {"v": self.v.copy(), "was_set": self.was_set.copy(), "time": self.time,
+        return {"layout": self.layout(), "v": self.v.copy(), "was_set": self.was_set.copy(), "time": self.time,
                 "initialized": self.initialized, "stale": list(self.stale),
                 "attrs": {n: copy.deepcopy(getattr(self, n)) for n in self.state_attributes}}
 
+    def check_state(self, state) -> None:
+        """Raise CosimUsageError unless ``state`` is one this component's get_state made (checked before
+        anything is changed: a refused state leaves the component as it was)."""
+        ok = (isinstance(state, dict) and list(state.get("layout", ())) == self.layout()
+              and np.shape(state.get("v")) == self.v.shape and np.shape(state.get("was_set")) == self.v.shape
+              and isinstance(state.get("attrs"), dict) and set(state["attrs"]) == set(self.state_attributes))
+        if not ok:
+            raise CosimUsageError(f"not an FMU state of this {type(self).__name__} (another FMU's, or damaged)")
+
     def set_state(self, state: dict) -> None:
+        self.check_state(state)
         self.v[:] = state["v"]
         self.was_set[:] = state["was_set"]
         self.time = state["time"]

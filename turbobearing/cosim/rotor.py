@@ -43,6 +43,7 @@ _COEF = ("stiffness.xx", "stiffness.xy", "stiffness.yx", "stiffness.yy",
 
 class RotorComponent(Component):
     state_attributes = ("y", "h_int", "work", "h_last")
+    restore_attributes = ("y", "h_int", "h_last")
     outputs_in_init = True  # the bearings' start state is built from the shaft speed a host hands on
 
     def __init__(self, model_source: str):

@@ -276,9 +276,10 @@ class InprocSlave:
 
     def writer(self, vrs, buf):
         c = self.c
-        vrs = np.asarray(vrs, dtype=np.int64)
-        any_input = bool(c.is_input[vrs].any())
-        return lambda: c.write(vrs, buf, any_input)
+        acc = c.access(vrs)
+        if acc.first_output >= 0:
+            raise CosimError(f"{self.name}: {c.vars[acc.first_output].name} is an output: it cannot be connected as an input")
+        return lambda: c.write(acc.vrs, buf, acc.any_input)
 
     def do_step(self, t, h):
         self.time = t

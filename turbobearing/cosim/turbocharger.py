@@ -44,6 +44,7 @@ def output_name(channel: str) -> str:
 
 class TurbochargerComponent(Component):
     state_attributes = ("y", "h_int", "work")
+    restore_attributes = ("y", "h_int")
     outputs_in_init = True  # a host may read them before the first step
 
     def __init__(self, model_source: str):

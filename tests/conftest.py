@@ -1,0 +1,96 @@
+"""Shared fixtures: the FMUs of the current code (``fmus``), built once per code version.
+
+The FMUs are built into a temporary folder named by the code tag, so every test file and every later
+test run of the same code use them; numba's cache and the FMUs' stable package copy live in the
+turbobearing cache (``TURBOBEARING_CACHE`` or ``~/.cache/turbobearing``), so a second run compiles nothing.
+"""
+
+from __future__ import annotations
+
+import sys
+import tempfile
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+
+
+def _built_fmus() -> Path:
+    sys.path.insert(0, str(REPO))
+    import build_fmu
+
+    dest = Path(tempfile.gettempdir()) / f"turbobearing-test-fmus-{build_fmu.code_tag()}"
+    if not all((dest / f"{n}.fmu").is_file() for n in build_fmu.FMUS):
+        build_fmu.build_all(dest, check=False)
+    return dest
+
+
+@pytest.fixture(scope="session")
+def fmus() -> Path:
+    """Folder with the FMUs (BeamRotor, FloatingRingBearing, TurbochargerSystem) of the tc-ffrb model."""
+    pytest.importorskip("pythonfmu")
+    pytest.importorskip("fmpy")
+    return _built_fmus()
+
+
+class Fmi2Instance:
+    """One FMU instance through FMPy's raw FMI functions: every call returns its fmi2Status (FMPy's
+    wrappers raise above Warning and lose the values), log messages collected (loggingOn=False: errors
+    must reach the host all the same)."""
+
+    def __init__(self, path, name="x"):
+        import fmpy
+        from fmpy.fmi2 import FMU2Slave, defaultCallbacks, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
+
+        self.md = fmpy.read_model_description(str(path))
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.messages: list[tuple[int, str]] = []
+        self.f = FMU2Slave(guid=self.md.guid, unzipDirectory=fmpy.extract(str(path)),
+                           modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
+        self._cb = fmi2CallbackFunctions()
+        self._cb.logger = fmi2CallbackLoggerTYPE(lambda e, i, s, c, m: self.messages.append((s, m.decode())))
+        self._cb.allocateMemory = defaultCallbacks.allocateMemory
+        self._cb.freeMemory = defaultCallbacks.freeMemory
+        self.f.instantiate(callbacks=self._cb, loggingOn=False)
+        self.dll, self.c = self.f.dll, self.f.component
+
+    def last(self) -> str:
+        return self.messages[-1][1] if self.messages else ""
+
+    def _vrs(self, names):
+        import ctypes
+        vrs = [self.vr[n] if isinstance(n, str) else n for n in names]
+        return (ctypes.c_uint * len(vrs))(*vrs), len(vrs)
+
+    def set(self, values: dict) -> int:
+        import ctypes
+        arr, n = self._vrs(values)
+        return self.dll.fmi2SetReal(self.c, arr, n, (ctypes.c_double * n)(*[float(v) for v in values.values()]))
+
+    def get(self, names) -> tuple[int, list[float]]:
+        import ctypes
+        arr, n = self._vrs(names)
+        out = (ctypes.c_double * n)()
+        return self.dll.fmi2GetReal(self.c, arr, n, out), list(out)
+
+    def step(self, t, h) -> int:
+        return self.dll.fmi2DoStep(self.c, float(t), float(h), 1)
+
+    def init(self, params: dict | None = None) -> int:
+        self.dll.fmi2SetupExperiment(self.c, 0, 0.0, 0.0, 0, 0.0)
+        self.dll.fmi2EnterInitializationMode(self.c)
+        if params:
+            assert self.set(params) == 0
+        return self.dll.fmi2ExitInitializationMode(self.c)
+
+    def free(self):
+        self.dll.fmi2Terminate(self.c)
+        self.dll.fmi2FreeInstance(self.c)
+        self.f.freeLibrary()
+
+
+@pytest.fixture(scope="session")
+def fmi2_instance():
+    """The Fmi2Instance class (a factory: ``fmi2_instance(path, name)``)."""
+    return Fmi2Instance
