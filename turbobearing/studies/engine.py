@@ -47,9 +47,8 @@ def warm_cache(case: Case) -> float:
 def import_case_modules() -> None:
     """What a case imports (rotor, bearings, films, integrators, post-processing): on every worker at
     once, before the cases, so no case waits for its worker's imports."""
-    import turbobearing.post.steady  # noqa: F401
-    import turbobearing.system.assembly  # noqa: F401
-    import turbobearing.system.run  # noqa: F401
+    from turbobearing.post import steady  # noqa: F401
+    from turbobearing.system import assembly, run  # noqa: F401
 
 
 def _client(scheduler, workers, say):
