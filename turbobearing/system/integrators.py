@@ -15,8 +15,10 @@ as the reference integrator (``simulate(..., integrator="radau")``) and the test
   linear bearings), limited by stability otherwise.
 * ``rk4`` – classical Runge–Kutta with a fixed step, the reference for co-simulation comparisons.
 
-All three sample the solution at fixed output times by cubic Hermite interpolation between step ends
-(values and derivatives at both ends), so recording never shortens the steps.
+All three sample the solution at fixed output times from an interpolant of each accepted step, so
+recording never shortens the steps: dopri5 and rk4 by cubic Hermite interpolation (values and derivatives
+at both ends), rosw by its own dense output from the stage vectors (see ``_ros34pw2_dense``). Every
+recorded channel, velocity-dependent diagnostics included, is evaluated at the interpolated state.
 
 Signature (all integrators)::
 
@@ -67,8 +69,15 @@ def _err_norm(err, y0, y1, atol, rtol):
 
 
 @njit(cache=True)
+def _emit(t, y, S, rec_t, rec, n_rec, bout, tmp_f):
+    sample(t, y, S, tmp_f, bout, rec[n_rec])
+    rec_t[n_rec] = t
+
+
+@njit(cache=True)
 def _record(t0, y0, f0, t1, y1, f1, S, rec_dt, t_rec, rec_t, rec, n_rec, bout, tmp_y, tmp_f):
-    """Sample every output time in (t0, t1] by cubic Hermite interpolation; returns the new n_rec."""
+    """Sample every output time in (t0, t1] by cubic Hermite interpolation (values and derivatives at
+    both ends: right for the explicit methods, whose h·f stays bounded); returns the new n_rec."""
     h = t1 - t0
     while t_rec[0] <= t1 + 1e-15 * abs(t1) and n_rec < rec_t.size:
         s = (t_rec[0] - t0) / h
@@ -78,8 +87,7 @@ def _record(t0, y0, f0, t1, y1, f1, S, rec_dt, t_rec, rec_t, rec, n_rec, bout, t
         h11 = s * s * (s - 1.0)
         for i in range(y0.size):
             tmp_y[i] = h00 * y0[i] + h10 * h * f0[i] + h01 * y1[i] + h11 * h * f1[i]
-        sample(t_rec[0], tmp_y, S, tmp_f, bout, rec[n_rec])
-        rec_t[n_rec] = t_rec[0]
+        _emit(t_rec[0], tmp_y, S, rec_t, rec, n_rec, bout, tmp_f)
         n_rec += 1
         t_rec[0] += rec_dt
     return n_rec
@@ -254,6 +262,80 @@ def _ros34pw2_tableau():
 _RG, _RA, _RC, _RM, _RE, _RALPHA, _RGAMMA = _ros34pw2_tableau()
 
 
+def _ros34pw2_dense():
+    """Dense output of ROS34PW2: y(t + θh) = y + Σ_k θ^(k+1) Σ_j D[k, j] u_j (transformed stages u_j).
+
+    Why not Hermite interpolation: its h·f(y1) term multiplies the stiff components' residual at the step
+    end by hλ (10³–10⁴ on a ring's squeeze film at millisecond steps), which made the recorded ring and
+    journal velocities, and with them the squeeze forces and p_max, wrong by orders of magnitude between
+    correct step ends. The stage vectors are bounded in the stiff limit (they pass through
+    (I − hγJ)⁻¹), so this interpolant is too. Weights b_i(θ) cubic in θ with b_i(1) = b_i, satisfying
+    the W-method's order conditions up to order 2 for every θ (Σ b_i(θ) = θ, Σ b_i(θ) α_i = θ²/2,
+    Σ b_i(θ) γ_i = 0 with α_i, γ_i the row sums of A and Γ; Hairer & Wanner II, IV.7 with θ-scaled right
+    sides); the two free parameters minimise the order-3 residuals. Local error O(h³), that of the
+    embedded solution that controls the step."""
+    g = _RG
+    A = np.zeros((4, 4))
+    A[1, 0] = 8.7173304301691801e-01
+    A[2, 0], A[2, 1] = 8.4457060015369423e-01, -1.1299064236484185e-01
+    A[3, 2] = 1.0
+    G = np.diag([g] * 4)
+    G[1, 0] = -8.7173304301691801e-01
+    G[2, 0], G[2, 1] = -9.0338057013044082e-01, 5.4180672388095326e-02
+    G[3, 0], G[3, 1], G[3, 2] = 2.4212380706095346e-01, -1.2232505839045147e00, 5.4526025533510214e-01
+    b = _RM @ G  # the tableau's weights (m = b Γ⁻¹)
+    al, gs = A.sum(axis=1), G.sum(axis=1)
+
+    def row(vec, k):  # coefficient of θ^(k+1) in Σ_i vec_i b_i(θ); unknowns B[i, k] flattened
+        r = np.zeros(12)
+        r[np.arange(4) * 3 + k] = vec
+        return r
+
+    E, e = [], []
+    for i in range(4):
+        r = np.zeros(12)
+        r[3 * i:3 * i + 3] = 1.0
+        E.append(r)
+        e.append(b[i])
+    for k in range(3):
+        for vec, rhs_k in ((np.ones(4), (1.0, 0.0, 0.0)), (al, (0.0, 0.5, 0.0)), (gs, (0.0, 0.0, 0.0))):
+            E.append(row(vec, k))
+            e.append(rhs_k[k])
+    L, l3 = [], []
+    for k in range(3):
+        for vec, rhs_k in ((al**2, 1.0 / 3.0), (A @ al, 1.0 / 6.0), (G @ al, 0.0), (A @ gs, 0.0), (G @ gs, 0.0)):
+            L.append(row(vec, k))
+            l3.append(rhs_k if k == 2 else 0.0)
+    E, e, L, l3 = map(np.array, (E, e, L, l3))
+    x0 = np.linalg.lstsq(E, e, rcond=None)[0]
+    _, sv, vt = np.linalg.svd(E)
+    null = vt[int((sv > 1e-10).sum()):].T
+    x = x0 + null @ np.linalg.lstsq(L @ null, l3 - L @ x0, rcond=None)[0]
+    B = x.reshape(4, 3)
+    return np.ascontiguousarray((B.T @ np.linalg.inv(G)))  # (power, stage): weights of the u_j
+
+
+_RD = _ros34pw2_dense()
+
+
+@njit(cache=True)
+def _record_dense(t0, y0, u, h, S, rec_dt, t_rec, rec_t, rec, n_rec, bout, tmp_y, tmp_f):
+    """Sample every output time in (t0, t0 + h] from the ROS34PW2 dense output; returns the new n_rec."""
+    t1 = t0 + h
+    while t_rec[0] <= t1 + 1e-15 * abs(t1) and n_rec < rec_t.size:
+        th = (t_rec[0] - t0) / h
+        w0 = th * (_RD[0, 0] + th * (_RD[1, 0] + th * _RD[2, 0]))
+        w1 = th * (_RD[0, 1] + th * (_RD[1, 1] + th * _RD[2, 1]))
+        w2 = th * (_RD[0, 2] + th * (_RD[1, 2] + th * _RD[2, 2]))
+        w3 = th * (_RD[0, 3] + th * (_RD[1, 3] + th * _RD[2, 3]))
+        for i in range(y0.size):
+            tmp_y[i] = y0[i] + w0 * u[0, i] + w1 * u[1, i] + w2 * u[2, i] + w3 * u[3, i]
+        _emit(t_rec[0], tmp_y, S, rec_t, rec, n_rec, bout, tmp_f)
+        n_rec += 1
+        t_rec[0] += rec_dt
+    return n_rec
+
+
 @njit(cache=True)
 def _rosw_stages(t, y, h, S, f0, ft, jac, lu, piv, nq, u, ys, fs, y1, err, wrk, bout, stats):
     """One ROS34PW2 step from (t, y) with f0 = f(t, y), ft ≈ ∂f/∂t and W factored for this h: y1 and the error
@@ -366,7 +448,7 @@ def rosw_work(y, t, t_end, h, S, atol, rtol, hmax, rec_dt, t_rec, rec_t, rec, bo
         if en <= 1.0:
             rhs(t + h, y1, S, f1, bout)
             stats[STAT_NFEV] += 1
-            n_rec = _record(t, y, f0, t + h, y1, f1, S, rec_dt, t_rec, rec_t, rec, n_rec, bout, tmp_y, tmp_f)
+            n_rec = _record_dense(t, y, u, h, S, rec_dt, t_rec, rec_t, rec, n_rec, bout, tmp_y, tmp_f)
             _step_stats(stats, h)
             t += h
             y[:] = y1
