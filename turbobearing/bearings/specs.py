@@ -126,7 +126,7 @@ class FloatingRingSpec:
     outer: FilmSpec
     ring_mass: float  # kg
     ring_polar_inertia: float  # kg m²
-    ring_transverse_inertia: float  # kg m²
+    ring_transverse_inertia: float | None  # kg m²; not used (the ring translates and spins, it does not tilt)
     feed_holes: FeedHoles | None = None
     thermal: ThermalSpec = field(default_factory=ThermalSpec)
     linearized: LinearCoefficients | None = None
@@ -154,7 +154,8 @@ class FloatingRingSpec:
         check_range(f"{where} thermal.time_constant", self.thermal.time_constant, 0.0, lo_inclusive=False, unit=" s")
         check_range(f"{where} ring.mass", self.ring_mass, 0.0, lo_inclusive=False)
         check_range(f"{where} ring.polar_inertia", self.ring_polar_inertia, 0.0, lo_inclusive=False)
-        check_range(f"{where} ring.transverse_inertia", self.ring_transverse_inertia, 0.0, lo_inclusive=False)
+        if self.ring_transverse_inertia is not None:
+            check_range(f"{where} ring.transverse_inertia", self.ring_transverse_inertia, 0.0, lo_inclusive=False)
         if self.feed_holes is not None:
             h = self.feed_holes
             if h.count < 1:

@@ -290,7 +290,7 @@ def _floating_ring(t: Table, name: str, node: int) -> FloatingRingSpec:
     ring = t.table("ring")
     ring_mass = ring.positive("mass_kg")
     ring_ip = ring.positive("polar_inertia_kgm2")
-    ring_it = ring.positive("transverse_inertia_kgm2")
+    ring_it = ring.positive("transverse_inertia_kgm2", None)  # the ring does not tilt in the model: optional
     ring.finish()
     holes_t = t.table("feed_holes", required=False)
     holes = None
