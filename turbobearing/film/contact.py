@@ -123,6 +123,22 @@ def circle_contact_force(eps, c, R, L, sigma, ke):
     return s * uc * R * L
 
 
+# Relative surface speed (m/s) below which boundary friction is regularised. Coulomb friction switches
+# sign at zero slip: a ring at rest or sticking on a shaft that starts from rest then flips its torque at
+# every step (the integrator crawled at steps of nanoseconds, a 1 rpm start took 38 s for 10 ms). Below
+# 1 mm/s of slip (a journal of 8.5 mm at ~2 rpm) the friction falls off smoothly to zero, like a creep law.
+SLIP_SPEED = 1e-3
+
+
+@njit(cache=True)
+def asperity_torque(mu_c, fc, R, w_in, w_out):
+    """Boundary friction torque (N m) of the asperity force fc (N) at radius R on the inner member,
+    mu_c fc R tanh(R (w_out - w_in) / SLIP_SPEED): Coulomb's law regularised at creep speeds."""
+    if fc <= 0.0 or mu_c <= 0.0:
+        return 0.0
+    return mu_c * fc * R * math.tanh(R * (w_out - w_in) / SLIP_SPEED)
+
+
 def check_contact_block(block):
     block = np.asarray(block, dtype=np.float64)
     if block.shape != (N_CONTACT,):

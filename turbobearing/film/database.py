@@ -54,7 +54,7 @@ from numba import njit
 
 from turbobearing.errors import ParameterError, check_range
 from turbobearing.film import outputs as o
-from turbobearing.film.contact import C_KE, C_MU, C_SIGMA, N_CONTACT, circle_contact_force, pack_contact
+from turbobearing.film.contact import C_KE, C_MU, C_SIGMA, N_CONTACT, asperity_torque, circle_contact_force, pack_contact
 from turbobearing.film.dbstore import cache_dir, cached_or_build, load_database, save_database  # noqa: F401
 from turbobearing.film.direct import pack_reynolds, reynolds_film
 from turbobearing.film.geometry import CircumferentialGroove, FilmGeometry, Grid
@@ -288,7 +288,7 @@ def database_film(ex, ey, vex, vey, w_in, w_out, D, L, c, mu, p_s, prm, ws, out)
         psi_u = lookup(prm, eps, 11) / math.sqrt(q)
     t_shear = mu * (w_out - w_in) * D**3 * L / (16.0 * c) * psi_u
     t_press = -0.5 * c * eps * ft  # contact acts along e_r only, ft is all hydrodynamic
-    t_asp = prm[P_CONTACT + C_MU] * fc * R * math.copysign(1.0, w_out - w_in) if w_out != w_in else 0.0
+    t_asp = asperity_torque(prm[P_CONTACT + C_MU], fc, R, w_in, w_out)
     p_rot = mu / (c / R) ** 2 * abs(we_eps) * lookup(prm, eps, 6) / (q * q)
     p_sq = mu / (c / R) ** 2 * abs(eps_dot) * lam_r
     qk = c * D**3 / (48.0 * L)

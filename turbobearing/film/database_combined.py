@@ -36,7 +36,7 @@ from numba import njit
 
 from turbobearing.errors import ParameterError, check_range
 from turbobearing.film import outputs as o
-from turbobearing.film.contact import C_KE, C_MU, C_SIGMA, N_CONTACT, circle_contact_force, pack_contact
+from turbobearing.film.contact import C_KE, C_MU, C_SIGMA, N_CONTACT, asperity_torque, circle_contact_force, pack_contact
 from turbobearing.film.database import DEFAULT_LD, _check, _unit_film, default_eps, locate
 from turbobearing.film.dbstore import cached_or_build
 from turbobearing.film.direct import reynolds_film
@@ -243,7 +243,7 @@ def combined_film(ex, ey, vex, vey, w_in, w_out, D, L, c, mu, p_s, prm, ws, out)
         psi_u = combined_lookup(prm, i, u, j, v, 4) / math.sqrt(q)
     t_shear = mu * (w_out - w_in) * D**3 * L / (16.0 * c) * psi_u
     t_press = -0.5 * c * eps * ft
-    t_asp = prm[H_CONTACT + C_MU] * fc * R * math.copysign(1.0, w_out - w_in) if w_out != w_in else 0.0
+    t_asp = asperity_torque(prm[H_CONTACT + C_MU], fc, R, w_in, w_out)
     ang = combined_lookup(prm, i, u, j, v, 6)
     if sgn < 0.0:
         ang = 2.0 * math.pi - ang

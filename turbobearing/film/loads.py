@@ -20,7 +20,7 @@ import math
 from numba import njit
 
 from turbobearing.film import outputs as o
-from turbobearing.film.contact import asperity_pressure
+from turbobearing.film.contact import asperity_pressure, asperity_torque
 from turbobearing.film.kinematics import TWO_PI, wrap_angle
 from turbobearing.film.thickness import END, FREE, SUPPLY
 
@@ -138,14 +138,13 @@ def integrate(P, G, H, mask, AE, AN, CE, TA, TB, cos_t, sin_t, zeta, R, L, c, mu
                     q_side += bal
     t_shear = mu * R * R * (w_out - w_in) * shear  # R * mu * (U_out - U_in) * int g/h dA
     t_press = -0.5 * R * press
-    sgn = 0.0 if w_in == w_out else math.copysign(1.0, w_in - w_out)
-    t_asp = c_mu * fcn * R
+    t_asp = asperity_torque(c_mu, fcn, R, w_in, w_out)
     out[o.FX] = fx
     out[o.FY] = fy
     out[o.MX] = mx
     out[o.MY] = my
-    out[o.T_INNER] = t_shear + t_press - sgn * t_asp
-    out[o.T_OUTER] = -t_shear + t_press + sgn * t_asp
+    out[o.T_INNER] = t_shear + t_press + t_asp
+    out[o.T_OUTER] = -t_shear + t_press - t_asp
     out[o.Q_SIDE] = q_side
     out[o.Q_IN] = q_in
     out[o.P_MAX] = pmax

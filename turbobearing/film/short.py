@@ -34,7 +34,7 @@ from numba import njit
 
 from turbobearing.errors import check_range
 from turbobearing.film import outputs as o
-from turbobearing.film.contact import C_KE, C_MU, C_SIGMA, N_CONTACT, circle_contact_force, pack_contact
+from turbobearing.film.contact import C_KE, C_MU, C_SIGMA, N_CONTACT, asperity_torque, circle_contact_force, pack_contact
 from turbobearing.film.kinematics import TWO_PI, line_of_centres, rt_to_xy
 from turbobearing.film.lumped_outputs import write_lumped_outputs
 
@@ -181,7 +181,7 @@ def short_film(ex, ey, vex, vey, w_in, w_out, D, L, c, mu, p_s, prm, ws, out):
     fx, fy = rt_to_xy(fr, ft, cp, sp)
     t_shear = mu * R**3 * L * (w_out - w_in) / c * j_shear
     t_press = -0.5 * c * eps * ft
-    t_asp = prm[S_CONTACT + C_MU] * fc * R * math.copysign(1.0, w_out - w_in) if w_out != w_in else 0.0
+    t_asp = asperity_torque(prm[S_CONTACT + C_MU], fc, R, w_in, w_out)
     write_lumped_outputs(out, fx, fy, t_shear, t_press, t_asp, q_side, pmax, phi_pk, 0.0, c, eps_true,
                          math.atan2(sp, cp), w_in, w_out, vex, vey, cav, 1.0 if (clamped or fc > 0.0) else 0.0, fc,
                          2.0 * a / eps if eps > 1e-12 else w_in + w_out)
