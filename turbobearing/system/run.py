@@ -7,6 +7,8 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
+
 from turbobearing.results import ResultWriter
 from turbobearing.system.assembly import AssembledSystem
 from turbobearing.system.simulate import simulate
@@ -39,6 +41,34 @@ class Progress:
             self.stream.write("\n")
 
 
+class BlockSink:
+    """Collects the simulation's record blocks (one per 20 ms chunk) and appends them to the results file
+    in large blocks: HDF5 pays per dataset write, and 250 appends of ~800 samples to ~100 channels cost
+    3.6 times as much as 10 appends of the same samples (measured with results.py's writer, gzip, 1024-sample
+    chunks). A block goes out when it holds ``samples`` records or ``seconds`` of wall time have passed, so
+    a reader of the running file (SWMR) lags by at most about that."""
+
+    def __init__(self, writer, samples=16384, seconds=1.0):
+        self.writer = writer
+        self.samples = samples
+        self.seconds = seconds
+        self._t, self._d, self._n = [], [], 0
+        self._last = time.perf_counter()
+
+    def __call__(self, t, rows):
+        self._t.append(t)
+        self._d.append(rows)
+        self._n += t.size
+        if self._n >= self.samples or time.perf_counter() - self._last >= self.seconds:
+            self.flush()
+
+    def flush(self):
+        if self._n:
+            self.writer.append(np.concatenate(self._t), np.concatenate(self._d))
+        self._t, self._d, self._n = [], [], 0
+        self._last = time.perf_counter()
+
+
 def run_to_file(system: AssembledSystem, out_dir, duration=None, integrator="rosw", rtol=1e-4, step=None,
                 sample_rate=None, attrs=None, progress=True):
     """Simulate and write ``out_dir/results.h5``; returns (path, stats). A KeyboardInterrupt stops the
@@ -64,10 +94,14 @@ def run_to_file(system: AssembledSystem, out_dir, duration=None, integrator="ros
     run_attrs.update(attrs or {})
     prog = Progress(duration) if progress else None
     writer = ResultWriter(path, system.channels(), model_source=system.model.source, attrs=run_attrs)
+    sink = BlockSink(writer)
     interrupted = False
     try:
-        rec = simulate(system, duration, integrator=integrator, rtol=rtol, step=step, sample_rate=sample_rate,
-                       sink=writer.append, progress=prog)
+        try:
+            rec = simulate(system, duration, integrator=integrator, rtol=rtol, step=step, sample_rate=sample_rate,
+                           sink=sink, progress=prog)
+        finally:
+            sink.flush()
         stats = {k: (v if not isinstance(v, float) or math.isfinite(v) else -1.0) for k, v in rec.stats.items()}
         writer.set_stats(stats)
         interrupted = not stats["complete"]
