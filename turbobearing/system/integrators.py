@@ -243,7 +243,8 @@ def rk4(y, t, t_end, h, S, atol, rtol, hmax, rec_dt, t_rec, rec_t, rec, bout, st
 # ROS34PW2 Rosenbrock–W, in the transformed form that needs no Jacobian-vector products:
 #   (I/(hγ) − J) u_i = f(t + α_i h, y + Σ_j ã_ij u_j) + Σ_j (c_ij / h) u_j,   y1 = y + Σ m_j u_j
 # with ã = A Γ⁻¹, c = diag(1/γ) − Γ⁻¹, m = b Γ⁻¹ (Hairer & Wanner, Solving ODEs II, IV.7).
-def _ros34pw2_tableau():
+def _ros34pw2_coefficients():
+    """γ, A, Γ, b, b̂ of ROS34PW2 (Rang & Angermann 2005) in the stage form."""
     g = 4.3586652150845900e-01
     A = np.zeros((4, 4))
     A[1, 0] = 8.7173304301691801e-01
@@ -255,6 +256,11 @@ def _ros34pw2_tableau():
     G[3, 0], G[3, 1], G[3, 2] = 2.4212380706095346e-01, -1.2232505839045147e00, 5.4526025533510214e-01
     b = np.array([2.4212380706095346e-01, -1.2232505839045147e00, 1.5452602553351020e00, 4.3586652150845900e-01])
     bh = np.array([3.7810903145819369e-01, -9.6042292212423178e-02, 0.5, 2.1793326075422950e-01])
+    return g, A, G, b, bh
+
+
+def _ros34pw2_tableau():
+    g, A, G, b, bh = _ros34pw2_coefficients()
     Gi = np.linalg.inv(G)
     return g, A @ Gi, np.diag(np.diag(Gi)) - Gi, b @ Gi, (b - bh) @ Gi, A.sum(axis=1), G.sum(axis=1)
 
@@ -274,16 +280,7 @@ def _ros34pw2_dense():
     Σ b_i(θ) γ_i = 0 with α_i, γ_i the row sums of A and Γ; Hairer & Wanner II, IV.7 with θ-scaled right
     sides); the two free parameters minimise the order-3 residuals. Local error O(h³), that of the
     embedded solution that controls the step."""
-    g = _RG
-    A = np.zeros((4, 4))
-    A[1, 0] = 8.7173304301691801e-01
-    A[2, 0], A[2, 1] = 8.4457060015369423e-01, -1.1299064236484185e-01
-    A[3, 2] = 1.0
-    G = np.diag([g] * 4)
-    G[1, 0] = -8.7173304301691801e-01
-    G[2, 0], G[2, 1] = -9.0338057013044082e-01, 5.4180672388095326e-02
-    G[3, 0], G[3, 1], G[3, 2] = 2.4212380706095346e-01, -1.2232505839045147e00, 5.4526025533510214e-01
-    b = _RM @ G  # the tableau's weights (m = b Γ⁻¹)
+    _, A, G, b, _ = _ros34pw2_coefficients()
     al, gs = A.sum(axis=1), G.sum(axis=1)
 
     def row(vec, k):  # coefficient of θ^(k+1) in Σ_i vec_i b_i(θ); unknowns B[i, k] flattened
