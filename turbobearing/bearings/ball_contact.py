@@ -81,9 +81,8 @@ def hertz_semi_axes(load, k, e_bar, r, e_eff):
     """(a, b, p_max) of the contact ellipse under ``load`` (a ≥ b; p_max = 3Q/(2π a b))."""
     if load <= 0.0:
         return 0.0, 0.0, 0.0
-    base = 6.0 * e_bar * load * r / (math.pi * e_eff)
-    a = (base * k * k) ** (1.0 / 3.0)
-    b = (base / k) ** (1.0 / 3.0)
+    b = (6.0 * e_bar * load * r / (math.pi * e_eff * k)) ** (1.0 / 3.0)
+    a = k * b
     return a, b, 3.0 * load / (2.0 * math.pi * a * b)
 
 
@@ -95,24 +94,26 @@ def film_ellipticity(rx, ry):
 
 
 @njit(cache=True)
-def film_coefficients(rx, k, u, eta0, alpha, e_eff):
-    """(C_c, C_min): film thicknesses h = C · Q^−0.067 (central) and C · Q^−0.073 (minimum) at
-    entrainment speed ``u`` (the Hamrock–Dowson fits with the load factored out; 0 at u ≤ 0)."""
-    if u <= 0.0 or eta0 <= 0.0:
-        return 0.0, 0.0
-    uu = eta0 * u / (e_eff * rx)
+def film_constants(rx, k, eta0, alpha, e_eff):
+    """(C_c, C_min) of the Hamrock–Dowson fits with speed and load factored out:
+    h_c = C_c u^0.67 Q^−0.067, h_min = C_min u^0.68 Q^−0.073."""
     g = alpha * e_eff
     w_scale = e_eff * rx * rx
-    c_c = 2.69 * rx * uu**0.67 * g**0.53 * w_scale**0.067 * (1.0 - 0.61 * math.exp(-0.73 * k))
-    c_m = 3.63 * rx * uu**0.68 * g**0.49 * w_scale**0.073 * (1.0 - math.exp(-0.68 * k))
+    v = eta0 / (e_eff * rx)
+    c_c = 2.69 * rx * v**0.67 * g**0.53 * w_scale**0.067 * (1.0 - 0.61 * math.exp(-0.73 * k))
+    c_m = 3.63 * rx * v**0.68 * g**0.49 * w_scale**0.073 * (1.0 - math.exp(-0.68 * k))
     return c_c, c_m
 
 
 @njit(cache=True)
-def film_thickness(load, c_c, c_m):
-    """(h_c, h_min) at ``load`` from ``film_coefficients`` (load floored at FILM_LOAD_FLOOR)."""
-    q = load if load > FILM_LOAD_FLOOR else FILM_LOAD_FLOOR
-    return c_c * q**-0.067, c_m * q**-0.073
+def film_thickness(load, u, c_c, c_m):
+    """(h_c, h_min) at ``load`` and entrainment speed ``u`` from ``film_constants`` (load floored at
+    FILM_LOAD_FLOOR; no film at u <= 0)."""
+    if u <= 0.0:
+        return 0.0, 0.0
+    lq = math.log(load if load > FILM_LOAD_FLOOR else FILM_LOAD_FLOOR)
+    lu = math.log(u)
+    return c_c * math.exp(0.67 * lu - 0.067 * lq), c_m * math.exp(0.68 * lu - 0.073 * lq)
 
 
 @njit(cache=True)
@@ -231,7 +232,7 @@ def ehl_film_thickness(load, rx, ry, u_entrainment, eta0, alpha_pv, e_reduced) -
     alpha = check_range("alpha_pv", alpha_pv, 0.0, lo_inclusive=False, scale=1e-9, unit=" 1/GPa")
     e_eff = check_range("e_reduced", e_reduced, 0.0, lo_inclusive=False, scale=1e9, unit=" GPa")
     k = film_ellipticity(rx, ry)
-    c_c, c_m = film_coefficients(rx, k, u, eta0, alpha, e_eff)
-    h_c, h_m = film_thickness(q, c_c, c_m)
+    c_c, c_m = film_constants(rx, k, eta0, alpha, e_eff)
+    h_c, h_m = film_thickness(q, u, c_c, c_m)
     w = max(q, FILM_LOAD_FLOOR) / (e_eff * rx * rx)
     return EHLFilm(h_m, h_c, k, eta0 * u / (e_eff * rx), alpha * e_eff, w)

@@ -2,9 +2,10 @@
 
 from numba import njit
 
+from turbobearing.bearings.ball_sfd import ball_sfd_kernel
 from turbobearing.bearings.coupling import input_force_kernel
 from turbobearing.bearings.floating_ring import floating_ring_kernel
-from turbobearing.bearings.interface import FLOATING_RING, INPUT_FORCE, LINEAR
+from turbobearing.bearings.interface import BALL_SFD, FLOATING_RING, INPUT_FORCE, LINEAR
 from turbobearing.bearings.linear import linear_kernel
 
 
@@ -16,3 +17,5 @@ def bearing_kernel(kind, p, ws, state, kin, dstate, out):
         linear_kernel(p, ws, state, kin, dstate, out)
     elif kind == INPUT_FORCE:
         input_force_kernel(p, ws, state, kin, dstate, out)
+    elif kind == BALL_SFD:
+        ball_sfd_kernel(p, ws, state, kin, dstate, out)

@@ -171,12 +171,46 @@ class FloatingRingSpec:
 
 
 @dataclass(frozen=True)
+class EHLSpec:
+    """Lubrication and surface data of the ball–raceway contacts (``[bearing.ehl]``).
+
+    ``temperature`` is the oil temperature at the contact inlets (None: the supply temperature);
+    ``roughness_*`` are rms values (Λ = h_min / √(σ_ball² + σ_race²)); the solid's conductivity,
+    density and heat capacity enter the flash temperature (seed 004 Eq. 2; AISI 52100 defaults).
+    """
+
+    pressure_viscosity: float = 2.0e-8  # 1/Pa
+    temperature: float | None = None  # K
+    traction_coefficient: float = 0.05
+    roughness_ball: float = 0.02e-6  # m rms
+    roughness_race: float = 0.05e-6  # m rms
+    solid_conductivity: float = 46.0  # W/(m K)
+    solid_density: float = 7800.0  # kg/m³
+    solid_heat_capacity: float = 475.0  # J/(kg K)
+
+    def check(self, where: str) -> None:
+        check_range(f"{where} ehl.pressure_viscosity", self.pressure_viscosity, 0.0, 1e-7, lo_inclusive=False, scale=1e-9, unit=" 1/GPa")
+        check_range(f"{where} ehl.traction_coefficient", self.traction_coefficient, 0.0, 0.2)
+        check_range(f"{where} ehl.roughness_ball", self.roughness_ball, 0.0, 5e-6, scale=1e-6, unit=" µm")
+        check_range(f"{where} ehl.roughness_race", self.roughness_race, 0.0, 5e-6, scale=1e-6, unit=" µm")
+        if self.roughness_ball + self.roughness_race <= 0.0:
+            raise ParameterError(f"{where} ehl: roughness_ball and roughness_race are both 0 (Λ needs a roughness)")
+        check_range(f"{where} ehl.solid_conductivity", self.solid_conductivity, 0.0, lo_inclusive=False, unit=" W/(m K)")
+        check_range(f"{where} ehl.solid_density", self.solid_density, 0.0, lo_inclusive=False, unit=" kg/m³")
+        check_range(f"{where} ehl.solid_heat_capacity", self.solid_heat_capacity, 0.0, lo_inclusive=False, unit=" J/(kg K)")
+
+
+@dataclass(frozen=True)
 class BallSFDSpec:
     """An angular-contact ball bearing in a non-rotating cartridge carried by a squeeze film damper.
 
     Ring and ball geometry after the usual Harris notation: groove curvature ratios f = r_groove / d_ball,
-    nominal contact angle, radial (diametral / 2) clearance. The damper film is a ``FilmSpec`` whose inner
-    member (the cartridge) does not spin.
+    free contact angle α0 (the angle of the unloaded contact line when the clearance is taken up
+    axially), radial clearance c_r (the radial distance the groove-curvature centres lack for contact in
+    the centred bearing, = Pd/2), rigid axial preload (the force each bearing carries at standstill when
+    the pair is set up). ``thrust_direction`` (+1 / −1) is the direction of shaft load along z this
+    bearing's contact angle carries. The damper film is a ``FilmSpec`` whose inner member (the
+    cartridge) does not spin; ``cartridge_mass`` is the share of the cartridge this bearing carries.
     """
 
     name: str
@@ -192,12 +226,23 @@ class BallSFDSpec:
     outer_curvature: float  # -
     radial_clearance: float  # m
     preload: float  # N, axial
-    elastic_modulus: float  # Pa (balls and rings)
+    elastic_modulus: float  # Pa (rings; balls too unless ball_modulus is given)
     poisson_ratio: float
     damper: FilmSpec
     cartridge_mass: float  # kg
     linearized: LinearCoefficients | None = None
+    ball_modulus: float | None = None  # Pa (None: the rings')
+    ball_poisson: float | None = None
+    ball_density: float = 7800.0  # kg/m³
+    thrust_direction: int = 1
+    ehl: EHLSpec = field(default_factory=EHLSpec)
+    per_ball_outputs: bool = False
     kind: str = "ball_sfd"
+
+    @property
+    def conformity_distance(self) -> float:
+        """A0 = (f_i + f_o − 1) D: distance of the groove-curvature centres at first contact (m)."""
+        return (self.inner_curvature + self.outer_curvature - 1.0) * self.ball_diameter
 
     def __post_init__(self):
         where = f"bearing {self.name!r}"
@@ -208,11 +253,41 @@ class BallSFDSpec:
         if self.ball_count * self.ball_diameter >= math.pi * self.pitch_diameter:
             raise ParameterError(f"{where}: {self.ball_count} balls of {self.ball_diameter * 1e3:g} mm do not fit on a "
                                  f"{self.pitch_diameter * 1e3:g} mm pitch circle")
-        check_range(f"{where} contact_angle", self.contact_angle, 0.0, math.radians(45.0), scale=math.pi / 180, unit="°")
+        check_range(f"{where} contact_angle", self.contact_angle, 0.0, 0.5 * math.pi, lo_inclusive=False,
+                    hi_inclusive=False, scale=math.pi / 180, unit="°")
         check_range(f"{where} inner_curvature", self.inner_curvature, 0.5, 0.6, lo_inclusive=False)
         check_range(f"{where} outer_curvature", self.outer_curvature, 0.5, 0.6, lo_inclusive=False)
-        check_range(f"{where} radial_clearance", self.radial_clearance, 0.0, 0.01 * self.ball_diameter, scale=1e-6, unit=" µm")
-        check_range(f"{where} preload", self.preload, 0.0)
-        check_range(f"{where} elastic_modulus", self.elastic_modulus, 0.0, lo_inclusive=False)
-        check_range(f"{where} cartridge_mass", self.cartridge_mass, 0.0, lo_inclusive=False)
+        # the groove centres of the unloaded bearing must keep their radial order (A0 cos α0 − c_r > 0)
+        radial = self.conformity_distance * math.cos(self.contact_angle)
+        check_range(f"{where} radial_clearance", self.radial_clearance, 0.0, radial, hi_inclusive=False, scale=1e-6,
+                    unit=" µm (a larger clearance lets the ball out of the grooves)")
+        check_range(f"{where} preload", self.preload, 0.0, unit=" N")
+        check_range(f"{where} elastic_modulus", self.elastic_modulus, 0.0, lo_inclusive=False, scale=1e9, unit=" GPa")
+        check_range(f"{where} poisson_ratio", self.poisson_ratio, 0.0, 0.5, hi_inclusive=False)
+        if self.ball_modulus is not None:
+            check_range(f"{where} ball_modulus", self.ball_modulus, 0.0, lo_inclusive=False, scale=1e9, unit=" GPa")
+        if self.ball_poisson is not None:
+            check_range(f"{where} ball_poisson", self.ball_poisson, 0.0, 0.5, hi_inclusive=False)
+        check_range(f"{where} ball_density", self.ball_density, 0.0, lo_inclusive=False, unit=" kg/m³")
+        if self.thrust_direction not in (1, -1):
+            raise ParameterError(f"{where} thrust_direction = {self.thrust_direction!r} must be +1 or -1")
+        check_range(f"{where} cartridge_mass", self.cartridge_mass, 0.0, lo_inclusive=False, unit=" kg")
+        check_range(f"{where} supply_pressure", self.supply_pressure, 0.0, 1e8, scale=1e6, unit=" MPa")
         self.damper.check(f"{where} damper")
+        self.ehl.check(where)
+
+
+@dataclass(frozen=True)
+class ThrustSpec:
+    """Axial thrust on the rotor over speed (N along +z, ``table``) and the cartridge's axial stop that
+    carries it to the housing: a Hertz dry contact of crowning radius ``contact_radius`` (seed 004 § 3.4)."""
+
+    table: object  # turbobearing.speed_table.SpeedTable
+    contact_radius: float = 0.02  # m
+    contact_modulus: float = 208e9  # Pa
+    contact_poisson: float = 0.3
+
+    def __post_init__(self):
+        check_range("thrust.contact_radius", self.contact_radius, 0.0, lo_inclusive=False, scale=1e-3, unit=" mm")
+        check_range("thrust.contact_modulus", self.contact_modulus, 0.0, lo_inclusive=False, scale=1e9, unit=" GPa")
+        check_range("thrust.contact_poisson", self.contact_poisson, 0.0, 0.5, hi_inclusive=False)

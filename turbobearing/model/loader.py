@@ -16,11 +16,13 @@ from turbobearing.bearings.specs import (
     CAVITATION_MODELS,
     FILM_MODELS,
     AxialGroove,
+    EHLSpec,
     FeedHoles,
     FilmSpec,
     FloatingRingSpec,
     LinearCoefficients,
     ThermalSpec,
+    ThrustSpec,
 )
 from turbobearing.errors import ModelFileError, ParameterError
 from turbobearing.lubricant import SAE_GRADES, Oil
@@ -36,6 +38,7 @@ from turbobearing.rotor.components import (
     Spring,
 )
 from turbobearing.speed_profile import SpeedProfile
+from turbobearing.speed_table import SpeedTable
 from turbobearing.units import DEG, G_MM, G_MM2, GPA, MM, MPA, RPM, UM, celsius_to_kelvin
 
 BUILTIN_PACKAGE = "turbobearing.model.builtin"
@@ -104,6 +107,8 @@ def _parse(top: Table, text: str, origin: str) -> SystemModel:
 
     operation, campbell = _operation(top.table("operation"))
     outputs = tuple(_output(t, n_nodes) for t in top.tables("output"))
+    thrust_t = top.table("thrust", required=False)
+    thrust = None if thrust_t is None else _thrust(thrust_t)
     top.finish()
     return SystemModel(
         name=name,
@@ -116,6 +121,7 @@ def _parse(top: Table, text: str, origin: str) -> SystemModel:
         campbell_speeds=campbell,
         source=text,
         origin=origin,
+        thrust=thrust,
     )
 
 
@@ -350,26 +356,98 @@ def _ball_sfd(t: Table, name: str, node: int) -> BallSFDSpec:
     supply_pressure = t.nonnegative("supply_pressure_MPa") * MPA
     supply_temperature = celsius_to_kelvin(t.number("supply_temperature_C", lo=0.0, hi=200.0))
     b = t.table("balls")
+    diameter = b.positive("diameter_mm") * MM
+    pitch, clearance = _ball_races(b, diameter)
+    direction = b.string("thrust_direction", "+z", choices=("+z", "-z"))
     spec = dict(
         ball_count=b.integer("count", lo=3, hi=100),
-        ball_diameter=b.positive("diameter_mm") * MM,
-        pitch_diameter=b.positive("pitch_diameter_mm") * MM,
-        contact_angle=b.nonnegative("contact_angle_deg") * DEG,
-        inner_curvature=b.positive("inner_groove_curvature"),
-        outer_curvature=b.positive("outer_groove_curvature"),
-        radial_clearance=b.nonnegative("radial_clearance_um", 0.0) * UM,
+        ball_diameter=diameter,
+        pitch_diameter=pitch,
+        contact_angle=b.number("contact_angle_deg", lo=0.0, hi=90.0, lo_inclusive=False, hi_inclusive=False) * DEG,
+        inner_curvature=b.number("inner_groove_curvature", lo=0.5, hi=0.6, lo_inclusive=False),
+        outer_curvature=b.number("outer_groove_curvature", lo=0.5, hi=0.6, lo_inclusive=False),
+        radial_clearance=clearance,
         preload=b.nonnegative("axial_preload_N", 0.0),
         elastic_modulus=b.positive("E_GPa", 208.0) * GPA,
         poisson_ratio=b.number("nu", 0.3, lo=0.0, hi=0.5, hi_inclusive=False),
+        ball_modulus=_scaled(b.number("ball_E_GPa", None, lo=0.0, lo_inclusive=False), GPA),
+        ball_poisson=b.number("ball_nu", None, lo=0.0, hi=0.5, hi_inclusive=False),
+        ball_density=b.positive("ball_density_kg_per_m3", 7800.0),
+        thrust_direction=1 if direction == "+z" else -1,
+        per_ball_outputs=b.boolean("per_ball_outputs", False),
     )
     b.finish()
     damper = _film(t.table("damper"))
     cartridge = t.table("cartridge")
     cartridge_mass = cartridge.positive("mass_kg")
     cartridge.finish()
+    e = t.table("ehl", required=False)
+    ehl = EHLSpec()
+    if e is not None:
+        ehl = EHLSpec(
+            pressure_viscosity=e.number("pressure_viscosity_per_GPa", 20.0, lo=0.0, hi=100.0, lo_inclusive=False) * 1e-9,
+            temperature=_celsius(e, "temperature_C"),
+            traction_coefficient=e.number("traction_coefficient", 0.05, lo=0.0, hi=0.2),
+            roughness_ball=e.nonnegative("roughness_ball_um", 0.02) * UM,
+            roughness_race=e.nonnegative("roughness_race_um", 0.05) * UM,
+            solid_conductivity=e.positive("solid_conductivity_W_per_mK", 46.0),
+            solid_density=e.positive("solid_density_kg_per_m3", 7800.0),
+            solid_heat_capacity=e.positive("solid_heat_capacity_J_per_kgK", 475.0),
+        )
+        e.finish()
     return BallSFDSpec(name=name, node=node, oil=oil, supply_pressure=supply_pressure,
                        supply_temperature=supply_temperature, damper=damper, cartridge_mass=cartridge_mass,
-                       linearized=_linearized(t), **spec)
+                       linearized=_linearized(t), ehl=ehl, **spec)
+
+
+def _scaled(v, factor):
+    return None if v is None else v * factor
+
+
+def _ball_races(b: Table, diameter: float) -> tuple[float, float]:
+    """(pitch diameter, radial clearance) in m: given directly, or from the raceway (groove bottom)
+    diameters, Pd = d_o − d_i − 2D; both ways at once must agree."""
+    pitch = b.number("pitch_diameter_mm", None, lo=0.0, lo_inclusive=False)
+    clearance = b.number("radial_clearance_um", None, lo=0.0)
+    d_i = b.number("inner_raceway_diameter_mm", None, lo=0.0, lo_inclusive=False)
+    d_o = b.number("outer_raceway_diameter_mm", None, lo=0.0, lo_inclusive=False)
+    if (d_i is None) != (d_o is None):
+        raise b.error("inner_raceway_diameter_mm" if d_i is None else "outer_raceway_diameter_mm",
+                      "is missing: give both raceway diameters or neither")
+    if d_i is None:
+        if pitch is None:
+            raise b.error("pitch_diameter_mm", "is missing (or give inner_ and outer_raceway_diameter_mm)")
+        return pitch * MM, (clearance or 0.0) * UM
+    gap = (d_o - d_i) * MM - 2.0 * diameter
+    if gap < 0.0:
+        raise b.error("diameter_mm", f"= {diameter / MM:g}: the ball does not fit between the raceways "
+                                     f"(outer_raceway_diameter_mm − inner_raceway_diameter_mm − 2 × diameter_mm = "
+                                     f"{gap / UM:.4g} µm < 0)")
+    r_pitch = 0.5 * (d_i + d_o) * MM
+    r_clear = 0.5 * gap
+    if pitch is not None and abs(pitch * MM - r_pitch) > 1e-7:
+        raise b.error("pitch_diameter_mm", f"= {pitch:g} is inconsistent with the raceways (their mean is {r_pitch / MM:g} mm)")
+    if clearance is not None and abs(clearance * UM - r_clear) > 1e-7:
+        raise b.error("radial_clearance_um", f"= {clearance:g} is inconsistent with the raceways and the ball "
+                                             f"((d_o − d_i − 2D)/2 = {r_clear / UM:.4g} µm)")
+    return r_pitch, r_clear
+
+
+def _thrust(t: Table) -> ThrustSpec:
+    speeds = t.numbers("speed_rpm", lo=0.0)
+    forces = t.numbers("force_N")
+    if len(speeds) != len(forces):
+        raise t.error("force_N", f"has {len(forces)} values for {len(speeds)} speed_rpm values")
+    if len(speeds) < 2 or any(b <= a for a, b in zip(speeds, speeds[1:])):
+        raise t.error("speed_rpm", f"= {speeds} must hold at least two strictly increasing speeds")
+    spec = ThrustSpec(
+        table=SpeedTable(tuple(float(s) * RPM for s in speeds), tuple(float(f) for f in forces), "thrust"),
+        contact_radius=t.positive("contact_radius_mm", 20.0) * MM,
+        contact_modulus=t.positive("E_GPa", 208.0) * GPA,
+        contact_poisson=t.number("nu", 0.3, lo=0.0, hi=0.5, hi_inclusive=False),
+    )
+    t.finish()
+    return spec
 
 
 def _operation(t: Table) -> tuple[SpeedProfile, tuple[float, ...]]:

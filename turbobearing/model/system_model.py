@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from turbobearing.bearings.specs import BallSFDSpec, FloatingRingSpec
+from turbobearing.bearings.specs import BallSFDSpec, FloatingRingSpec, ThrustSpec
 from turbobearing.rotor.components import BeamRotorSpec, JeffcottRotorSpec, LinearSupport
 from turbobearing.speed_profile import SpeedProfile
 
@@ -30,6 +30,7 @@ class SystemModel:
     campbell_speeds: tuple[float, ...]  # rad/s, default speed grid for modes/Campbell
     source: str  # the model file text, embedded in results and FMUs
     origin: str  # built-in name or file path
+    thrust: ThrustSpec | None = None  # axial thrust over speed ([thrust]); carried by the ball bearings
 
     def output(self, name: str) -> OutputPoint:
         for p in self.outputs:
