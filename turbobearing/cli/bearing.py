@@ -1,4 +1,4 @@
-"""``turbobearing bearing``: steady operating point of each floating-ring bearing of a model."""
+"""``turbobearing bearing``: steady operating point of each floating-ring or ball bearing of a model."""
 
 from __future__ import annotations
 
@@ -27,47 +27,101 @@ FIELDS = (  # (key in the JSON, bearing output, factor, unit)
     ("oil_flow_l_per_min", "oil_flow", 6e4, "l/min"),
     ("friction_torque_Nm", "friction_torque", 1.0, "N m"),
 )
+# the ball bearing: per race (inner, outer) the worst ball, then the bearing
+BALL_RACE_FIELDS = (
+    ("p_max_GPa", "p_max", 1e-9, "GPa"),
+    ("h_min_um", "h_min", 1e6, "µm"),
+    ("h_central_um", "h_central", 1e6, "µm"),
+    ("lambda", "lambda", 1.0, "-"),
+    ("srr", "srr", 1.0, "-"),
+    ("contact_angle_deg", "contact_angle", 180.0 / 3.141592653589793, "°"),
+    ("ball_load_N", "load", 1.0, "N"),
+    ("temperature_rise_K", "temperature_rise", 1.0, "K"),
+    ("loaded_balls", "loaded_balls", 1.0, "-"),
+)
+BALL_FIELDS = tuple((f"{key}_{race}", f"{race}.{name}", f, u) for race in ("inner", "outer")
+                    for key, name, f, u in BALL_RACE_FIELDS) + (
+    ("axial_force_N", "axial.force", 1.0, "N"),
+    ("thrust_N", "thrust", 1.0, "N"),
+    ("cage_speed_ratio", "cage.speed_ratio", 1.0, "-"),
+    ("ball_centrifugal_force_N", "ball.centrifugal_force", 1.0, "N"),
+    ("cartridge_eccentricity", "damper.eps", 1.0, "-"),
+    ("damper_contact", "damper.contact", 1.0, "-"),
+    ("cartridge_axial_contact_pressure_GPa", "cartridge.axial_contact_pressure", 1e-9, "GPa"),
+    ("power_loss_W", "power_loss", 1.0, "W"),
+    ("friction_torque_Nm", "friction_torque", 1.0, "N m"),
+)
+PER_BALL = (("load_N", "load", 1.0), ("p_max_GPa", "p_max", 1e-9), ("h_min_um", "h_min", 1e6), ("srr", "srr", 1.0),
+            ("contact_angle_deg", "contact_angle", 180.0 / 3.141592653589793))
 
 
 def register(sub):
-    p = sub.add_parser("bearing", help="steady operating point of each floating-ring bearing under the rotor's weight")
+    p = sub.add_parser("bearing", help="steady operating point of each floating-ring or ball bearing under the rotor's weight")
     add_model_argument(p)
     p.add_argument("--speed", type=float, required=True, help="shaft speed (rpm)")
     p.add_argument("--film", choices=("short", "database", "reynolds"), default=None, help="override the film model of every film")
-    p.add_argument("--coefficients", action="store_true", help="also the linearised stiffness and damping of each film")
+    p.add_argument("--coefficients", action="store_true", help="also the linearised stiffness and damping of each film "
+                   "(ball bearings: of the ball set)")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=run)
 
 
 def operating_points(model, speed_rpm, film=None, coefficients=False):
-    """{bearing name: {field: value}} with the static load and the steady state of each floating ring."""
-    from turbobearing.bearings.factory import build_bearing
-    from turbobearing.bearings.floating_ring import FloatingRingBearing, steady_state
+    """{bearing name: {field: value}} with the static load and the steady state of each floating ring
+    and ball bearing (``kind`` says which fields a row has)."""
+    import dataclasses
+
+    from turbobearing.bearings.factory import build_bearings
+    from turbobearing.bearings.specs import BallSFDSpec
     from turbobearing.rotor import build_rotor
     from turbobearing.rotor.statics import bearing_reactions
 
     if not speed_rpm > 0:
         raise ParameterError(f"--speed {speed_rpm} must be > 0 rpm")
     loads = bearing_reactions(build_rotor(model.rotor), [b.node for b in model.bearings], model.gravity)
+    # every ball with its own outputs (the time simulation keeps them only on request)
+    specs = tuple(dataclasses.replace(s, per_ball_outputs=True) if isinstance(s, BallSFDSpec) else s for s in model.bearings)
+    bearings = build_bearings(dataclasses.replace(model, bearings=specs), film)
     result = {}
-    for spec, load in zip(model.bearings, loads):
-        if getattr(spec, "kind", None) != "floating_ring":
-            continue
-        b = build_bearing(spec, model.gravity, film)
-        assert isinstance(b, FloatingRingBearing)
-        ss = steady_state(b, load, speed_rpm * RPM)
-        out = ss.outputs()
-        row = {"load_N": [load[0], load[1]]}
-        for key, name, factor, _ in FIELDS:
-            row[key] = kelvin_to_celsius(out[name]) if factor is None else out[name] * factor
-        if coefficients:
-            for fname, (K, C) in b.film_coefficients(ss.state, ss.kinematics).items():
-                row[f"{fname}_stiffness_N_per_m"] = K.tolist()
-                row[f"{fname}_damping_Ns_per_m"] = C.tolist()
-        result[spec.name] = row
+    for spec, b, load in zip(specs, bearings, loads):
+        point = _POINTS.get(getattr(spec, "kind", None))
+        if point is not None:
+            result[spec.name] = {"kind": spec.kind, "load_N": [load[0], load[1]],
+                                 **point(b, load, speed_rpm * RPM, coefficients)}
     if not result:
-        raise ParameterError(f"model {model.name!r} has no floating-ring bearings")
+        raise ParameterError(f"model {model.name!r} has no floating-ring or ball bearings")
     return result
+
+
+def _floating_ring_point(b, load, speed, coefficients):
+    from turbobearing.bearings.floating_ring import steady_state
+
+    ss = steady_state(b, load, speed)
+    out = ss.outputs()
+    row = {key: kelvin_to_celsius(out[name]) if factor is None else out[name] * factor for key, name, factor, _ in FIELDS}
+    if coefficients:
+        for fname, (K, C) in b.film_coefficients(ss.state, ss.kinematics).items():
+            row[f"{fname}_stiffness_N_per_m"] = K.tolist()
+            row[f"{fname}_damping_Ns_per_m"] = C.tolist()
+    return row
+
+
+def _ball_point(b, load, speed, coefficients):
+    from turbobearing.bearings.ball_sfd import steady_state
+
+    ss = steady_state(b, load, speed)
+    out = ss.outputs()
+    row = {key: out[name] * factor for key, name, factor, _ in BALL_FIELDS}
+    row["balls"] = {race: {key: [out[f"ball{j}.{race}.{name}"] * f for j in range(b.spec.ball_count)]
+                           for key, name, f in PER_BALL} for race in ("inner", "outer")}
+    if coefficients:
+        K, C = b.journal_coefficients(ss.state, ss.kinematics)
+        row["balls_stiffness_N_per_m"] = K.tolist()
+        row["balls_damping_Ns_per_m"] = C.tolist()
+    return row
+
+
+_POINTS = {"floating_ring": _floating_ring_point, "ball_sfd": _ball_point}
 
 
 def run(args):
@@ -78,18 +132,25 @@ def run(args):
     if args.json:
         print(json.dumps({"speed_rpm": args.speed, "bearings": points}))
         return 0
-    names = list(points)
-    print(f"{model.name}: steady floating-ring operating points at {args.speed:.0f} rpm")
-    print(f"  {'':26s}" + "".join(f"{n:>14s}" for n in names))
-    print(f"  {'load (N)':26s}" + "".join(f"{points[n]['load_N'][1]:14.3f}" for n in names))
-    for key, _, _, unit in FIELDS:
+    for kind, fields, what in (("floating_ring", FIELDS, "floating-ring"), ("ball_sfd", BALL_FIELDS, "ball-bearing")):
+        names = [n for n, row in points.items() if row["kind"] == kind]
+        if names:
+            _print_table(model, args.speed, points, names, fields, what, args.coefficients)
+    return 0
+
+
+def _print_table(model, speed, points, names, fields, what, coefficients):
+    print(f"{model.name}: steady {what} operating points at {speed:.0f} rpm")
+    print(f"  {'':36s}" + "".join(f"{n:>14s}" for n in names))
+    print(f"  {'load (N)':36s}" + "".join(f"{points[n]['load_N'][1]:14.3f}" for n in names))
+    for key, _, _, unit in fields:
         label = f"{key} ({unit})"
-        print(f"  {label:26s}" + "".join(f"{points[n][key]:14.4g}" for n in names))
-    if args.coefficients:
+        print(f"  {label:36s}" + "".join(f"{points[n][key]:14.4g}" for n in names))
+    if coefficients:
         for n in names:
-            for film in ("inner", "outer"):
+            films = ("balls",) if points[n]["kind"] == "ball_sfd" else ("inner", "outer")
+            for film in films:
                 K = points[n][f"{film}_stiffness_N_per_m"]
                 C = points[n][f"{film}_damping_Ns_per_m"]
-                print(f"  {n} {film} film: K = [[{K[0][0]:.4g}, {K[0][1]:.4g}], [{K[1][0]:.4g}, {K[1][1]:.4g}]] N/m, "
+                print(f"  {n} {film}: K = [[{K[0][0]:.4g}, {K[0][1]:.4g}], [{K[1][0]:.4g}, {K[1][1]:.4g}]] N/m, "
                       f"C = [[{C[0][0]:.4g}, {C[0][1]:.4g}], [{C[1][0]:.4g}, {C[1][1]:.4g}]] N s/m")
-    return 0
