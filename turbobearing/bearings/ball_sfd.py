@@ -57,14 +57,15 @@ from turbobearing.speed_table import constant_table, speed_table_value
  P_R_I, P_R_O, P_RX_I, P_RX_O, P_EEFF, P_FC_I, P_FM_I, P_FC_O, P_FM_O, P_XI_I, P_XI_O, P_SIGMA, P_MU_T,
  P_K_S, P_RHOC_S, P_K_OIL, P_MBALL, P_DIR, P_MASS, P_G, P_DD, P_DL, P_DC, P_DMU, P_PS, P_DMODEL,
  P_DOFF, P_DLEN, P_AXOFF, P_AXLEN, P_THOFF, P_THLEN, P_STOP_K, P_STOP_KE, P_STOP_EB, P_STOP_R,
- P_STOP_E, P_PERBALL) = range(52)
-N_HEAD = 52
+ P_STOP_E, P_PERBALL, P_FAOFF, P_FALEN, P_AX_RATE) = range(55)
+N_HEAD = 55
+AXIAL_TIME_CONSTANT = 5e-4  # s: the shaft's axial relaxation to its force balance (module docstring)
 AXIAL_TABLE_LEN = 1 + 65 + 4 * 64  # room for a spline of up to 65 knots (the axial tables)
 
 # --- states ---------------------------------------------------------------------------------------
-S_X, S_Y, S_VX, S_VY, S_CAGE = range(5)
-STATE_NAMES = ("cartridge.x", "cartridge.y", "cartridge.vx", "cartridge.vy", "cage.angle")
-STATE_UNITS = ("m", "m", "m/s", "m/s", "rad")
+S_X, S_Y, S_VX, S_VY, S_CAGE, S_DA = range(6)
+STATE_NAMES = ("cartridge.x", "cartridge.y", "cartridge.vx", "cartridge.vy", "cage.angle", "axial.displacement")
+STATE_UNITS = ("m", "m", "m/s", "m/s", "rad", "m")
 
 # --- diagnostics (after the N_FORCE force outputs) ------------------------------------------------
 RACE_QUANTITIES = (
@@ -286,7 +287,7 @@ def ball_sfd_kernel(p, ws, state, kin, dstate, out):
     ey = kin[KIN_JY] - state[S_Y]
     evx = kin[KIN_JVX] - state[S_VX]
     evy = kin[KIN_JVY] - state[S_VY]
-    da = speed_table_value(p[int(p[P_AXOFF]):int(p[P_AXOFF]) + int(p[P_AXLEN])], wa)
+    da = state[S_DA]
     a1 = p[P_A1] + da
     # nominal cage speed (free contact angle) for the centrifugal force
     wc0 = 0.5 * wa * (1.0 - d * p[P_COS0] / dm)
@@ -375,6 +376,9 @@ def ball_sfd_kernel(p, ws, state, kin, dstate, out):
     dstate[S_VY] = (cfy + ff[fo.FY]) / m - p[P_G]
     wc = wc_sum / q_sum if q_sum > 0.0 else wc0
     dstate[S_CAGE] = wc if w >= 0.0 else -wc
+    # the shaft's axial shift relaxes to the force balance: this bearing's share of thrust and preload
+    f_share = speed_table_value(p[int(p[P_FAOFF]):int(p[P_FAOFF]) + int(p[P_FALEN])], wa)
+    dstate[S_DA] = (f_share + fz) * p[P_AX_RATE]
 
     torque = power / wa if wa > 0.0 else 0.0
     out[OUT_FX] = fx
@@ -492,14 +496,21 @@ class BallSFDBearing(Bearing):
         head[[P_DOFF, P_DLEN]] = N_HEAD, prm_d.size
         head[[P_AXOFF, P_AXLEN]] = N_HEAD + prm_d.size, 0
         head[[P_THOFF, P_THLEN]] = N_HEAD + prm_d.size + AXIAL_TABLE_LEN, 0
+        head[[P_FAOFF, P_FALEN]] = N_HEAD + prm_d.size + 2 * AXIAL_TABLE_LEN, 0
         stop = ThrustSpec(table=None) if thrust is None else thrust
         e_stop = effective_modulus(stop.contact_modulus, stop.contact_poisson, stop.contact_modulus, stop.contact_poisson)
         k, e_bar, _, r, stiff = hertz_constants(stop.contact_radius, stop.contact_radius, e_stop)
         head[[P_STOP_K, P_STOP_KE, P_STOP_EB, P_STOP_R, P_STOP_E]] = stiff, k, e_bar, r, e_stop
         head[P_PERBALL] = 1.0 if spec.per_ball_outputs else 0.0
-        self.params = np.concatenate([head, prm_d, np.zeros(2 * AXIAL_TABLE_LEN)])
+        self.params = np.concatenate([head, prm_d, np.zeros(3 * AXIAL_TABLE_LEN)])
         self._ws0 = np.concatenate([np.zeros(2 * spec.ball_count), ws_d])
-        self.set_axial_table(constant_table(self.preload_displacement()))
+        d0 = self.preload_displacement()
+        # the axial relaxation rate 1/(k_a τ), k_a the axial stiffness at the preload (at least 10 N)
+        d_ref = self.preload_displacement(max(spec.preload, 10.0))
+        h = 1e-8
+        k_ax = (self.axial_force(d_ref + h) - self.axial_force(d_ref - h)) / (2 * h)
+        self.params[P_AX_RATE] = 1.0 / (k_ax * AXIAL_TIME_CONSTANT)
+        self.set_axial_tables(constant_table(d0), constant_table(self.spec.preload))
         self.set_thrust_table(constant_table(0.0))
 
     # ---------------------------------------------------------------- axial load path
@@ -511,10 +522,17 @@ class BallSFDBearing(Bearing):
         self.params[off:off + packed.size] = packed
         self.params[len_key] = packed.size
 
-    def set_axial_table(self, packed) -> None:
-        """Axial displacement of the inner race (m, loading this bearing) over shaft speed, packed
-        (``speed_table.pack_spline``)."""
-        self._set_table(P_AXOFF, P_AXLEN, packed)
+    def set_axial_tables(self, displacement, force) -> None:
+        """This bearing's axial load path over shaft speed, packed (``speed_table.pack_spline``): the
+        inner race's axial displacement (m, loading this bearing) of the centred bearing, where the
+        time simulation starts it, and the axial force (N) its balls carry there, which it relaxes to."""
+        self._set_table(P_AXOFF, P_AXLEN, displacement)
+        self._set_table(P_FAOFF, P_FALEN, force)
+
+    def axial_start(self, speed) -> float:
+        """Axial displacement (m) at ``speed`` (rad/s) of the centred bearing (the start of a run)."""
+        p = self.params
+        return float(speed_table_value(p[int(p[P_AXOFF]):int(p[P_AXOFF]) + int(p[P_AXLEN])], abs(float(speed))))
 
     def set_thrust_table(self, packed) -> None:
         """The rotor's axial thrust over speed (N, +z), packed; reported and carried by the cartridge stop."""
@@ -530,25 +548,34 @@ class BallSFDBearing(Bearing):
         a = p[P_RGI] + p[P_RGO]
         return math.sqrt(max(a * a - p[P_A2] ** 2, 0.0)) - p[P_A1]
 
-    def preload_displacement(self) -> float:
-        """Axial displacement (m) at which the bearing carries its preload at standstill (rigid preload)."""
+    def preload_displacement(self, force=None) -> float:
+        """Axial displacement (m) at which the bearing carries its preload (or ``force``, N) at standstill."""
         from scipy.optimize import brentq
 
+        force = self.spec.preload if force is None else force
         d0 = self.contact_displacement()
-        if self.spec.preload <= 0.0:
+        if force <= 0.0:
             return d0
         hi = d0 + 1e-7
-        while self.axial_force(hi) < self.spec.preload:
+        while self.axial_force(hi) < force:
             hi = d0 + 2.0 * (hi - d0)
-        return brentq(lambda x: self.axial_force(x) - self.spec.preload, d0, hi, xtol=1e-16, rtol=1e-14)
+        return brentq(lambda x: self.axial_force(x) - force, d0, hi, xtol=1e-16, rtol=1e-14)
 
     # ---------------------------------------------------------------- interface
     def workspace(self):
         return self._ws0.copy()
 
     def initial_state(self, shaft_speed=0.0):
-        """Cartridge centred at rest, cage at angle 0."""
-        return np.zeros(len(STATE_NAMES))
+        """Cartridge centred at rest, cage at angle 0, the axial displacement of the centred bearing."""
+        st = np.zeros(len(STATE_NAMES))
+        st[S_DA] = self.axial_start(shaft_speed)
+        return st
+
+    def start_state(self, load, speed, housing=(0.0, 0.0)):
+        """The steady operating point under ``load`` at ``speed`` (``steady_state``): the ball set deflected
+        under the load, the cartridge resting in its damper."""
+        ss = steady_state(self, load, speed, housing)
+        return ss.state, ss.journal
 
     def coefficient_scales(self, kin):
         return 1e-6, 1e-6 * max(abs(kin[KIN_OMEGA]), 1.0)
@@ -598,7 +625,7 @@ def steady_state(bearing: BallSFDBearing, load, speed, housing=(0.0, 0.0), tol=1
     spec = bearing.spec
     ws = bearing.workspace()
     f_scale = max(math.hypot(wx, wy), 1.0)
-    state = bearing.initial_state()
+    state = bearing.initial_state(speed)
     hx, hy = float(housing[0]), float(housing[1])
 
     def solve(residual, guess, what):
@@ -615,13 +642,21 @@ def steady_state(bearing: BallSFDBearing, load, speed, housing=(0.0, 0.0), tol=1
                                     f"under load ({wx:.3g}, {wy:.3g}) N (largest scaled residual {best[1]:.2e})")
         return best[0]
 
-    # ball set: journal displacement in the centred cartridge (µm unknowns)
-    def balls(u):
-        kin = kinematics((1e-6 * u[0], 1e-6 * u[1], 0.0, 0.0), speed)
-        _, out = bearing.evaluate(state, kin, ws)
-        return np.array([(out[OUT_FX] + wx) / f_scale, (out[OUT_FY] + wy) / f_scale])
+    # ball set: journal displacement in the centred cartridge and the axial shift that keeps this
+    # bearing's axial share (µm unknowns)
+    da0 = state[S_DA]
 
-    e = 1e-6 * solve(balls, np.array([0.0, 0.0]), "ball-set deflection")
+    def balls(u):
+        st = state.copy()
+        st[S_DA] = da0 + 1e-6 * u[2]
+        kin = kinematics((1e-6 * u[0], 1e-6 * u[1], 0.0, 0.0), speed)
+        ds, out = bearing.evaluate(st, kin, ws)
+        return np.array([(out[OUT_FX] + wx) / f_scale, (out[OUT_FY] + wy) / f_scale,
+                         ds[S_DA] / (bearing.params[P_AX_RATE] * f_scale)])
+
+    u = solve(balls, np.array([0.0, 0.0, 0.0]), "ball-set deflection")
+    e = 1e-6 * u[:2]
+    state[S_DA] = da0 + 1e-6 * u[2]
     # cartridge in the damper under load + weight, the journal carried along (ball forces as above)
     c = spec.damper.clearance
     m_g = spec.cartridge_mass * bearing.params[P_G]

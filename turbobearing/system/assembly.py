@@ -12,7 +12,7 @@ import math
 import numpy as np
 
 from turbobearing.bearings.coupling import InputForceBearing
-from turbobearing.bearings.factory import build_bearing
+from turbobearing.bearings.factory import build_bearings
 from turbobearing.errors import ParameterError
 from turbobearing.model.system_model import SystemModel
 from turbobearing.rotor import BeamRotor, build_rotor, craig_bampton
@@ -59,7 +59,7 @@ class AssembledSystem:
         if external_bearings:
             self.bearings = [InputForceBearing(s.name, s.node) for s in model.bearings]
         else:
-            self.bearings = [build_bearing(s, model.gravity, film) for s in model.bearings]
+            self.bearings = build_bearings(model, film)
         self.polar_inertia = rotor_polar_inertia(model.rotor)
         if self.profile.drive == "controller" and self.polar_inertia <= 0.0:
             raise ParameterError("a speed controller drive needs a rotor with polar inertia (bodies with polar_inertia_kgm2)")
