@@ -66,7 +66,7 @@ def counters(system, reset=False):
     """(film calls, sweeps, memo hits) summed over all direct films."""
     calls = sweeps = hits = 0
     for b, ws in film_workspaces(system):
-        for c, s, h in b.solver_counters(ws, reset=reset).values():
+        for c, s, h, *_ in b.solver_counters(ws, reset=reset).values():
             calls += c
             sweeps += s
             hits += h

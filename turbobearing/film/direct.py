@@ -16,8 +16,9 @@ A_TX/TY    tilt of the inner axis relative to the outer one, d(ex)/dz, d(ey)/dz 
 A_VTX/VTY  tilt rates (rad/s)
 A_ALPHA_*  rotation angles of the inner / outer member (rad): where their grooves, holes and maps are
 A_DT       time step for the transient mass-conserving model (s); 0 = quasi-steady
-A_CALLS    calls so far, A_SWEEPS solver sweeps so far, A_HITS calls answered from the memo (counters
-           the kernel increments; for benchmarks)
+A_CALLS    calls so far, A_SWEEPS solver sweeps so far, A_HITS calls answered from the memo, A_NEAR
+           calls answered as a near call (below), A_NEAR_SWEEPS their sweeps, A_REFINE reference
+           refinements (counters the kernel increments; for benchmarks)
 A_MEMO     1 when the memo below holds the inputs and outputs of the last solve (0 after ``commit``)
 =========  ==================================================================================
 
@@ -26,6 +27,18 @@ returns that call's outputs without solving (``N_ITER`` = 0).  A finite-differen
 one state at a time, and most of the films of a rotor do not see most of the states (a journal
 position moves one inner film; the rotor's modal coordinates move none): those films are answered from
 the memo, exactly as their unperturbed solution, instead of re-running a converged solver.
+
+Two tolerances (``tol_far`` > ``tol``): a finite-difference Jacobian needs the change of the film
+force between the unperturbed and a perturbed call to a few digits, where the perturbation is ~1e-8 of
+the clearance (so the solution error must be ~1e-11 of the pressure), while a time step only needs the
+force itself to far fewer digits.  So a call is solved to ``tol_far`` and becomes the *reference*,
+unless it is *near* the reference (every input within ``NEAR`` of the reference's, relative to its
+scale: clearance for positions, clearance times surface speed for velocities, ...).  A near call is
+solved to ``tol`` from the reference solution refined to ``tol`` (refined once, at the first near
+call) and answered as the reference's outputs plus the change between the two refined solutions.  The
+outputs are then one smooth function of the inputs around the reference, with the reference's error
+(of order ``tol_far``) as a constant offset that cancels in every difference quotient.  With
+``tol_far = tol`` (the default) every call is solved alike.
 
 Cavitation per film: ``'reynolds'`` (Swift–Stieber, p >= p_cav) or ``'jfo'`` (mass conserving, fill
 ratio).  The JFO model runs quasi-steady in the line-of-centres frame (d g/dt = 0 there: exact for
@@ -56,25 +69,42 @@ from turbobearing.film.roughness import N_ROUGH, R_SIGMA, pack_roughness
 from turbobearing.film.thickness import circumferential_groove_rows, film_field, z_nodes
 
 # settings vector prm[0]
-F_MODEL, F_P_CAV, F_TOL, F_MAX_ITER, F_OMEGA_P, F_OMEGA_G, F_H_FLOOR, F_FULL_SHEAR, F_MAP_SURF, F_CONTACT = range(10)
+(F_MODEL, F_P_CAV, F_TOL, F_MAX_ITER, F_OMEGA_P, F_OMEGA_G, F_H_FLOOR, F_FULL_SHEAR, F_MAP_SURF, F_TOL_FAR,
+ F_CONTACT) = range(11)
 N_SETTINGS = F_CONTACT + N_CONTACT
 # aux vector ws[-1]
-A_TX, A_TY, A_VTX, A_VTY, A_ALPHA_IN, A_ALPHA_OUT, A_DT, A_MOLD_OK, A_CALLS, A_SWEEPS, A_HITS, A_MEMO = range(12)
-N_MEMO_KEY = 18  # ex, ey, vex, vey, w_in, w_out, D, L, c, mu, p_s, then aux[A_TX:A_DT + 1]
-A_MEMO_KEY = 12
+(A_TX, A_TY, A_VTX, A_VTY, A_ALPHA_IN, A_ALPHA_OUT, A_DT, A_MOLD_OK, A_CALLS, A_SWEEPS, A_HITS, A_MEMO, A_NEAR,
+ A_NEAR_SWEEPS, A_REFINE, A_REF, A_REF_TIGHT) = range(17)
+# key of a call: ex, ey, vex, vey, w_in, w_out, D, L, c, mu, p_s, then aux[A_TX:A_DT + 1]
+(K_EX, K_EY, K_VX, K_VY, K_WI, K_WO, K_D, K_L, K_C, K_MU, K_PS, K_TX, K_TY, K_VTX, K_VTY, K_AI, K_AO,
+ K_DT) = range(18)
+N_MEMO_KEY = 18
+A_MEMO_KEY = 17
 A_MEMO_OUT = A_MEMO_KEY + N_MEMO_KEY
-N_AUX = A_MEMO_OUT + o.N_OUT
+A_REF_KEY = A_MEMO_OUT + o.N_OUT  # the reference call (see "Two tolerances"): its key,
+A_REF_OUT = A_REF_KEY + N_MEMO_KEY  # its outputs at tol_far
+A_REF_OUT_T = A_REF_OUT + o.N_OUT  # and at tol
+N_AUX = A_REF_OUT_T + o.N_OUT
 # workspace tuple positions
-W_P, W_G, W_MOLD, W_H, W_HT, W_HB, W_MASK, W_AE, W_AN, W_CE, W_TA, W_TB, W_ID, W_RR, W_F, W_AUX, W_SW, W_RB = range(18)
+(W_P, W_G, W_MOLD, W_H, W_HT, W_HB, W_MASK, W_AE, W_AN, W_CE, W_TA, W_TB, W_ID, W_RR, W_F, W_AUX, W_SW, W_RB, W_PREF,
+ W_GREF) = range(20)
+# a near call: every input within NEAR of the reference's, relative to its scale (the time integrator's
+# Jacobian perturbs a state by 1e-7 of its size; a time step moves a film by far more); member angles
+# within NEAR_ANGLE node spacings
+NEAR = 1e-5
+NEAR_ANGLE = 0.02
+# outputs that are answered as the reference's plus the change (the others: geometry, places, counts)
+_SHIFTED = (o.FX, o.FY, o.T_INNER, o.T_OUTER, o.Q_SIDE, o.Q_IN, o.P_MAX, o.POWER, o.CAV_FRAC, o.F_CONTACT, o.MX, o.MY)
 
 
 def pack_reynolds(geometry: FilmGeometry, grid: Grid = Grid(), cavitation="reynolds", p_cav=0.0, tol=1e-6,
                   max_iter=20000, omega=None, omega_fill=1.0, h_floor=1e-3, full_film_shear=False,
-                  roughness=None, contact=None, long_bearing=False):
+                  roughness=None, contact=None, long_bearing=False, tol_far=None):
     """Validate and pack a film for ``reynolds_film``; returns ``(prm, ws)``.
 
     cavitation: 'reynolds' | 'jfo'.  p_cav: cavitation pressure, gauge (Pa), <= 0.  tol: convergence
-    tolerance (relative change per sweep).  omega: SOR factor (None = from the grid).  h_floor:
+    tolerance (relative change per sweep).  tol_far: tolerance of the calls that are not near the
+    reference call (module docstring; None = tol).  omega: SOR factor (None = from the grid).  h_floor:
     smallest gap used in the flow terms, as a fraction of c (the film does not fail when it closes).
     full_film_shear: shear over the whole film as if filled (Raimondi & Boyd convention) instead of
     the fill ratio.  roughness: ``roughness.pack_roughness(...)`` (Patir–Cheng), contact:
@@ -88,6 +118,7 @@ def pack_reynolds(geometry: FilmGeometry, grid: Grid = Grid(), cavitation="reyno
     fp[F_MODEL] = MODEL_JFO if cavitation == "jfo" else MODEL_REYNOLDS
     fp[F_P_CAV] = check_range("p_cav (cavitation pressure)", p_cav, -1.0e5, 0.0, unit=" Pa")
     fp[F_TOL] = check_range("tol", tol, 0.0, 1e-2, lo_inclusive=False)
+    fp[F_TOL_FAR] = tol if tol_far is None else check_range("tol_far", tol_far, tol, 1e-2)
     fp[F_MAX_ITER] = int(check_range("max_iter", max_iter, 1, 1e7))
     n, m = grid.n_phi, grid.n_z
     theta = np.arange(n) * (TWO_PI / n)
@@ -120,7 +151,7 @@ def new_workspace(grid: Grid):
     n, m = grid.n_phi, grid.n_z
     f = lambda: np.zeros((m, n))  # noqa: E731
     return (f(), np.ones((m, n)), f(), f(), f(), f(), np.zeros((m, n), dtype=np.int8), f(), f(), f(), f(), f(),
-            f(), f(), np.zeros((2, m, n)), np.zeros(N_AUX), f(), np.zeros(rb_scratch_size(n, m)))
+            f(), f(), np.zeros((2, m, n)), np.zeros(N_AUX), f(), np.zeros(rb_scratch_size(n, m)), f(), np.ones((m, n)))
 
 
 def set_tilt(ws, tx, ty, vtx=0.0, vty=0.0):
@@ -150,54 +181,59 @@ def commit(ws):
             M[j, i] = G[j, i] * HB[j, i]
     ws[W_AUX][A_MOLD_OK] = 1.0
     ws[W_AUX][A_MEMO] = 0.0  # the same inputs now have another history
+    ws[W_AUX][A_REF] = 0.0
 
 
 @njit(cache=True)
 def _memo_key(ex, ey, vex, vey, w_in, w_out, D, L, c, mu, p_s, aux, key):
-    key[0] = ex
-    key[1] = ey
-    key[2] = vex
-    key[3] = vey
-    key[4] = w_in
-    key[5] = w_out
-    key[6] = D
-    key[7] = L
-    key[8] = c
-    key[9] = mu
-    key[10] = p_s
+    key[K_EX] = ex
+    key[K_EY] = ey
+    key[K_VX] = vex
+    key[K_VY] = vey
+    key[K_WI] = w_in
+    key[K_WO] = w_out
+    key[K_D] = D
+    key[K_L] = L
+    key[K_C] = c
+    key[K_MU] = mu
+    key[K_PS] = p_s
     for k in range(A_DT + 1 - A_TX):
-        key[11 + k] = aux[A_TX + k]
+        key[K_TX + k] = aux[A_TX + k]
+
+
+@njit(cache=True)
+def _near(key, aux, n_phi):
+    """Is the call ``key`` near the reference call (module docstring)?"""
+    r = aux[A_REF_KEY:A_REF_KEY + N_MEMO_KEY]
+    c = abs(r[K_C])
+    w = abs(r[K_WI]) + abs(r[K_WO]) + math.hypot(r[K_VX], r[K_VY]) / c
+    R = 0.5 * abs(r[K_D])
+    tilt = c / abs(r[K_L])
+    scale = (c, c, c * w, c * w, w, w, abs(r[K_D]), abs(r[K_L]), c, abs(r[K_MU]),
+             abs(r[K_PS]) + abs(r[K_MU]) * (R / c) ** 2 * w, tilt, tilt, tilt * w, tilt * w)
+    for k in range(K_AI):
+        if not abs(key[k] - r[k]) <= NEAR * scale[k]:
+            return False
+    da = NEAR_ANGLE * TWO_PI / n_phi
+    return abs(key[K_AI] - r[K_AI]) <= da and abs(key[K_AO] - r[K_AO]) <= da and abs(key[K_DT] - r[K_DT]) <= NEAR * abs(r[K_DT])
 
 
 @njit(cache=True, nogil=True)
-def reynolds_film(ex, ey, vex, vey, w_in, w_out, D, L, c, mu, p_s, prm, ws, out):
-    """Direct finite-difference Reynolds film; see the module docstring."""
+def _solve(key, tol, prm, ws, out):
+    """Solve the film of call ``key`` to ``tol`` from the fields in ``ws`` and fill ``out``."""
     fp, cos_t, sin_t, zeta, ag, cg, sh, hmap, rough = prm
-    P, G, MOLD, H, Ht, HB, mask, AE, AN, CE, TA, TB, ID, RR, F, aux, SW, RB = ws
-    aux[A_CALLS] += 1.0
-    key = np.empty(N_MEMO_KEY)
-    _memo_key(ex, ey, vex, vey, w_in, w_out, D, L, c, mu, p_s, aux, key)
-    if aux[A_MEMO] == 1.0:
-        same = True
-        for k in range(N_MEMO_KEY):
-            if key[k] != aux[A_MEMO_KEY + k]:
-                same = False
-                break
-        if same:
-            for k in range(o.N_OUT):
-                out[k] = aux[A_MEMO_OUT + k]
-            out[o.N_ITER] = 0.0
-            aux[A_HITS] += 1.0
-            return
+    P, G, MOLD, H, Ht, HB, mask, AE, AN, CE, TA, TB, ID, RR, F, aux, SW, RB, PREF, GREF = ws
+    ex, ey, vex, vey, w_in, w_out = key[K_EX], key[K_EY], key[K_VX], key[K_VY], key[K_WI], key[K_WO]
+    D, L, c, mu, p_s = key[K_D], key[K_L], key[K_C], key[K_MU], key[K_PS]
     R = 0.5 * D
     model = int(fp[F_MODEL])
-    dt = aux[A_DT]
+    dt = key[K_DT]
     transient = model == MODEL_JFO and dt > 0.0
     eps, cp, sp, eps_dot, eps_psi_dot = line_of_centres(ex, ey, vex, vey, c)
     psi_dot = eps_psi_dot / eps if eps > 1e-6 else 0.0
     omega_f = psi_dot if (model == MODEL_JFO and not transient) else 0.0
-    film_field(ex, ey, vex, vey, aux[A_TX], aux[A_TY], aux[A_VTX], aux[A_VTY], c, D, L, aux[A_ALPHA_IN],
-               aux[A_ALPHA_OUT], w_in, w_out, omega_f, cos_t, sin_t, zeta, ag, cg, sh, hmap,
+    film_field(ex, ey, vex, vey, key[K_TX], key[K_TY], key[K_VTX], key[K_VTY], c, D, L, key[K_AI],
+               key[K_AO], w_in, w_out, omega_f, cos_t, sin_t, zeta, ag, cg, sh, hmap,
                int(fp[F_MAP_SURF]), H, Ht, mask, F, SW)
     s_hat = rough[R_SIGMA] / c
     if transient and aux[A_MOLD_OK] == 0.0:
@@ -217,10 +253,10 @@ def reynolds_film(ex, ey, vex, vey, w_in, w_out, D, L, c, mu, p_s, prm, ws, out)
     p_sup = (p_s - p_cav) / psc
     set_boundaries(P, G, mask, -p_cav / psc, p_sup)
     if model == MODEL_REYNOLDS and n_z > 2:
-        iters, change = sor_red_black(P, mask, AE, AN, ID, RR, SW, p_sup, fp[F_OMEGA_P], fp[F_TOL], int(fp[F_MAX_ITER]), RB)
+        iters, change = sor_red_black(P, mask, AE, AN, ID, RR, SW, p_sup, fp[F_OMEGA_P], tol, int(fp[F_MAX_ITER]), RB)
     else:
         iters, change = sor(P, G, mask, AE, AN, CE, TA, TB, ID, RR, SW, p_sup, model, fp[F_OMEGA_P], fp[F_OMEGA_G],
-                            fp[F_TOL], int(fp[F_MAX_ITER]))
+                            tol, int(fp[F_MAX_ITER]))
     q_part = supply_injection(P, G, mask, AE, AN, CE, TA, TB, RR, SW, model) if sh.shape[0] > 0 else 0.0
     if model == MODEL_REYNOLDS:
         streamer_fill(P, G, mask, CE)
@@ -241,6 +277,58 @@ def reynolds_film(ex, ey, vex, vey, w_in, w_out, D, L, c, mu, p_s, prm, ws, out)
     out[o.N_ITER] = iters
     out[o.RESIDUAL] = change
     aux[A_SWEEPS] += iters
+
+
+@njit(cache=True, nogil=True)
+def reynolds_film(ex, ey, vex, vey, w_in, w_out, D, L, c, mu, p_s, prm, ws, out):
+    """Direct finite-difference Reynolds film; see the module docstring."""
+    fp = prm[0]
+    P, G, aux, PREF, GREF = ws[W_P], ws[W_G], ws[W_AUX], ws[W_PREF], ws[W_GREF]
+    aux[A_CALLS] += 1.0
+    key = np.empty(N_MEMO_KEY)
+    _memo_key(ex, ey, vex, vey, w_in, w_out, D, L, c, mu, p_s, aux, key)
+    if aux[A_MEMO] == 1.0:
+        same = True
+        for k in range(N_MEMO_KEY):
+            if key[k] != aux[A_MEMO_KEY + k]:
+                same = False
+                break
+        if same:
+            for k in range(o.N_OUT):
+                out[k] = aux[A_MEMO_OUT + k]
+            out[o.N_ITER] = 0.0
+            aux[A_HITS] += 1.0
+            return
+    tol = fp[F_TOL]
+    two_tol = fp[F_TOL_FAR] > tol
+    if two_tol and aux[A_REF] == 1.0 and _near(key, aux, P.shape[1]):
+        if aux[A_REF_TIGHT] == 0.0:
+            # refine the reference once, from its own solution
+            P[:, :] = PREF
+            G[:, :] = GREF
+            _solve(aux[A_REF_KEY:A_REF_KEY + N_MEMO_KEY].copy(), tol, prm, ws, out)
+            PREF[:, :] = P
+            GREF[:, :] = G
+            aux[A_REF_OUT_T:A_REF_OUT_T + o.N_OUT] = out
+            aux[A_REF_TIGHT] = 1.0
+            aux[A_REFINE] += 1.0
+        else:
+            P[:, :] = PREF
+            G[:, :] = GREF
+        _solve(key, tol, prm, ws, out)
+        for k in _SHIFTED:
+            out[k] += aux[A_REF_OUT + k] - aux[A_REF_OUT_T + k]
+        aux[A_NEAR] += 1.0
+        aux[A_NEAR_SWEEPS] += out[o.N_ITER]
+    else:
+        _solve(key, fp[F_TOL_FAR], prm, ws, out)
+        if two_tol:
+            PREF[:, :] = P
+            GREF[:, :] = G
+            aux[A_REF_KEY:A_REF_KEY + N_MEMO_KEY] = key
+            aux[A_REF_OUT:A_REF_OUT + o.N_OUT] = out
+            aux[A_REF] = 1.0
+            aux[A_REF_TIGHT] = 0.0
     for k in range(N_MEMO_KEY):
         aux[A_MEMO_KEY + k] = key[k]
     for k in range(o.N_OUT):

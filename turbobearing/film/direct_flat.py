@@ -6,8 +6,8 @@ both tuples into flat arrays once and rebuilds the same arrays as views inside t
 solver runs unchanged on memory the bearing owns (warm starts persist between calls).
 
     prm_flat: [header (N_HDR) | fp | cos θ | sin θ | ζ | axial grooves | circ. grooves | holes | map | roughness]
-    ws_flat:  [P | G | MOLD | H | Ht | HB | AE | AN | CE | TA | TB | ID | RR | SW (m×n each) | F (2×m×n) | aux |
-               red-black scratch | mask (int8)]
+    ws_flat:  [P | G | MOLD | H | Ht | HB | AE | AN | CE | TA | TB | ID | RR | SW | PREF | GREF (m×n each) |
+               F (2×m×n) | aux | red-black scratch | mask (int8)]
 """
 
 from __future__ import annotations
@@ -15,12 +15,14 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from turbobearing.film.direct import A_ALPHA_IN, A_ALPHA_OUT, A_CALLS, A_HITS, A_MEMO, A_SWEEPS, N_AUX, pack_reynolds, reynolds_film
+from turbobearing.film.direct import (
+    A_ALPHA_IN, A_ALPHA_OUT, A_CALLS, A_HITS, A_MEMO, A_NEAR, A_NEAR_SWEEPS, A_REFINE, A_SWEEPS, N_AUX, pack_reynolds, reynolds_film,
+)
 from turbobearing.film.reynolds import rb_scratch_size
 
 H_N, H_M, H_NAG, H_NCG, H_NSH, H_MH, H_NH, H_NFP, H_NROUGH = range(9)
 N_HDR = 9
-_N_FIELDS = 14  # m×n float fields before F
+_N_FIELDS = 16  # m×n float fields before F
 
 
 def pack_reynolds_flat(geometry, grid, **kw):
@@ -76,7 +78,8 @@ def _views(prm, ws):
     k += nrb
     mask = ws[k:].view(np.int8)[:mn].reshape((m, n))
     prm_t = (fp, cos_t, sin_t, zeta, ag, cg, sh, hmap, rough)
-    ws_t = (f[0], f[1], f[2], f[3], f[4], f[5], mask, f[6], f[7], f[8], f[9], f[10], f[11], f[12], F, aux, f[13], rb)
+    ws_t = (f[0], f[1], f[2], f[3], f[4], f[5], mask, f[6], f[7], f[8], f[9], f[10], f[11], f[12], F, aux, f[13], rb,
+            f[14], f[15])
     return prm_t, ws_t
 
 
@@ -103,17 +106,20 @@ def _aux_offset(prm):
     return (_N_FIELDS + 2) * m * n
 
 
+_COUNTERS = (A_CALLS, A_SWEEPS, A_HITS, A_NEAR, A_NEAR_SWEEPS, A_REFINE)
+
+
 def solver_counters(prm, ws):
-    """(calls, sweeps, memo hits) the kernel has counted in this workspace (cumulative; ``reset_counters``)."""
+    """(calls, sweeps, memo hits, near calls, their sweeps, reference refinements) the kernel has counted in
+    this workspace (cumulative; ``reset_counters``; near calls: ``direct``'s "Two tolerances")."""
     k = _aux_offset(prm)
-    return int(ws[k + A_CALLS]), int(ws[k + A_SWEEPS]), int(ws[k + A_HITS])
+    return tuple(int(ws[k + a]) for a in _COUNTERS)
 
 
 def reset_counters(prm, ws):
     k = _aux_offset(prm)
-    ws[k + A_CALLS] = 0.0
-    ws[k + A_SWEEPS] = 0.0
-    ws[k + A_HITS] = 0.0
+    for a in _COUNTERS:
+        ws[k + a] = 0.0
 
 
 def memo_flag_offset(prm):

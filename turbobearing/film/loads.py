@@ -17,12 +17,46 @@ Q_IN - Q_SIDE (transient mass-conserving model).
 
 import math
 
+import numpy as np
 from numba import njit
 
 from turbobearing.film import outputs as o
-from turbobearing.film.contact import asperity_pressure
+from turbobearing.film.contact import LAMBDA_CONTACT, asperity_pressure
 from turbobearing.film.kinematics import TWO_PI, wrap_angle
 from turbobearing.film.thickness import END, FREE, SUPPLY
+
+
+@njit(cache=True, fastmath={"nsz", "arcp", "contract", "afn", "reassoc"})
+def _row_sums(p, g, h, cos_t, sin_t, psc, p_cav, c, h_cut, full_film_shear):
+    """Sums over one circumferential row: p cos, p sin (Pa), g / h (1/m), H (P_e - P_w)."""
+    n = p.size
+    sx = 0.0
+    sy = 0.0
+    sg = 0.0
+    for i in range(n):
+        pi = psc * p[i] + p_cav
+        sx += pi * cos_t[i]
+        sy += pi * sin_t[i]
+        hh = c * h[i]
+        hh = h_cut if hh < h_cut else hh
+        sg += (1.0 if full_film_shear else g[i]) / hh
+    sp = h[0] * (p[1] - p[n - 1]) + h[n - 1] * (p[0] - p[n - 2]) if n > 2 else 0.0
+    for i in range(1, n - 1):
+        sp += h[i] * (p[i + 1] - p[i - 1])
+    return sx, sy, sg, sp
+
+
+@njit(cache=True)
+def _row_free(p, m):
+    """(free nodes, cavitated free nodes) of one row."""
+    nf = 0.0
+    nc = 0.0
+    for i in range(p.size):
+        if m[i] == FREE:
+            nf += 1.0
+            if p[i] <= 0.0:
+                nc += 1.0
+    return nf, nc
 
 
 @njit(cache=True)
@@ -41,69 +75,88 @@ def integrate(P, G, H, mask, AE, AN, CE, TA, TB, cos_t, sin_t, zeta, R, L, c, mu
     my = 0.0
     shear = 0.0  # int g / h dA  (m)
     press = 0.0  # int h dp/dtheta dtheta dz  (N)
-    fcx = 0.0
-    fcy = 0.0
-    fcn = 0.0
+    a_free = 0.0
+    a_cav = 0.0
+    h_cut = h_floor * c
+    for j in range(n_z):
+        wz = L if long_b else 0.5 * L * dz * (0.5 if (j == 0 or j == n_z - 1) else 1.0)
+        z = 0.5 * L * zeta[j]
+        da = R * dphi * wz
+        sx, sy, sg, sp = _row_sums(P[j], G[j], H[j], cos_t, sin_t, psc, p_cav, c, h_cut, full_film_shear)
+        fx -= sx * da
+        fy -= sy * da
+        mx += z * sy * da
+        my -= z * sx * da
+        shear += sg * da
+        press += psc * c * sp * 0.5 * wz
+        nf, nc = _row_free(P[j], mask[j])
+        a_free += nf * da
+        a_cav += nc * da
+    # extremes
     pmax = -1e300
     ipm = 0
     jpm = 0
     hmin = 1e300
     ihm = 0
-    a_free = 0.0
-    a_cav = 0.0
     for j in range(n_z):
-        wz = L if long_b else 0.5 * L * dz * (0.5 if (j == 0 or j == n_z - 1) else 1.0)
-        z = 0.5 * L * zeta[j]
-        da = R * dphi * wz
         for i in range(n):
-            p = psc * P[j, i] + p_cav
-            h = c * H[j, i]
-            dfx = -p * cos_t[i] * da
-            dfy = -p * sin_t[i] * da
-            pa = asperity_pressure(h, c_sigma, c_ke)
-            if pa > 0.0:
-                fcx -= pa * cos_t[i] * da
-                fcy -= pa * sin_t[i] * da
-                fcn += pa * da
-                dfx -= pa * cos_t[i] * da
-                dfy -= pa * sin_t[i] * da
-            fx += dfx
-            fy += dfy
-            mx -= z * dfy
-            my += z * dfx
-            g = 1.0 if full_film_shear else G[j, i]
-            shear += g / max(h, h_floor * c) * da
-            ie = i + 1 if i < n - 1 else 0
-            iw = i - 1 if i > 0 else n - 1
-            press += h * psc * (P[j, ie] - P[j, iw]) / (2.0 * dphi) * dphi * wz
-            if p > pmax:
-                pmax = p
+            if P[j, i] > pmax:
+                pmax = P[j, i]
                 ipm = i
                 jpm = j
-            if h < hmin:
-                hmin = h
+            if H[j, i] < hmin:
+                hmin = H[j, i]
                 ihm = i
-            if mask[j, i] == FREE:
-                a_free += da
-                if P[j, i] <= 0.0:
-                    a_cav += da
+    pmax = psc * pmax + p_cav
+    hmin *= c
+    # asperity contact only where h < LAMBDA_CONTACT sigma (none in a working film)
+    fcx = 0.0
+    fcy = 0.0
+    fcn = 0.0
+    if c_sigma > 0.0 and hmin < LAMBDA_CONTACT * c_sigma:
+        for j in range(n_z):
+            wz = L if long_b else 0.5 * L * dz * (0.5 if (j == 0 or j == n_z - 1) else 1.0)
+            z = 0.5 * L * zeta[j]
+            da = R * dphi * wz
+            for i in range(n):
+                pa = asperity_pressure(c * H[j, i], c_sigma, c_ke)
+                if pa > 0.0:
+                    dfx = -pa * cos_t[i] * da
+                    dfy = -pa * sin_t[i] * da
+                    fcx += dfx
+                    fcy += dfy
+                    fcn += pa * da
+                    fx += dfx
+                    fy += dfy
+                    mx -= z * dfy
+                    my += z * dfx
     # fluxes (m^3/s): q = (c R / 12) dphi * width * [CE g_up - AE dP]  (theta faces),
     #                 q = (c R / 12) dphi * (L/2) dz * [-AN dP]           (Z faces)
     k = c * R * dphi / 12.0  # P carries the pressure scale mu (R/c)^2, so fluxes need only c R
     q_side = 0.0
     q_in = 0.0
+    # only faces at a supply feature carry supply flow: rows without one need only their end faces
+    sup = np.zeros(n_z + 1, dtype=np.bool_)
+    for j in range(n_z):
+        for i in range(n):
+            if mask[j, i] == SUPPLY:
+                sup[j] = True
+                break
     for j in range(n_z):
         wz = L if long_b else 0.5 * L * dz * (0.5 if (j == 0 or j == n_z - 1) else 1.0)
+        z_faces = not long_b and j < n_z - 1 and (j == 0 or j + 1 == n_z - 1 or sup[j] or sup[j + 1])
+        if not (sup[j] or z_faces):
+            continue
         for i in range(n):
             ie = i + 1 if i < n - 1 else 0
             me = mask[j, i]
             mn = mask[j, ie]
-            if (me == SUPPLY) != (mn == SUPPLY) and me != END and mn != END:
+            if sup[j] and (me == SUPPLY) != (mn == SUPPLY) and me != END and mn != END:
                 ce = CE[j, i]
                 gup = G[j, i] if ce > 0.0 else G[j, ie]
                 q = k * wz * (ce * gup - AE[j, i] * (P[j, ie] - P[j, i]))  # flux towards +theta
                 q_in += q if me == SUPPLY else -q
-            if not long_b and j < n_z - 1:
+            if z_faces:
                 ms = mask[j + 1, i]
                 if (j == 0 and ms == SUPPLY) or (j + 1 == n_z - 1 and me == SUPPLY):
                     continue  # supply feature reaching the film end: inside the supply

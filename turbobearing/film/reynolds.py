@@ -410,6 +410,53 @@ def _track(pk, pn, idg, acc):
         acc[2] = min(acc[2], pn)
 
 
+@njit(cache=True, fastmath=_FM)
+def _gather_row(RB, k, Pf, AEf, ANf, IDf, RRf, SWf, maskf, b, i0, hw, n, psup, sz):
+    """Colour i0 of the interior row starting at flat index b into RB[k...] (see ``sor_red_black``): the
+    pressures, east/west/north/south conductances, and (1/diag, offset) as ``_node_coefficients`` gives
+    them (stride-2 loads, which the compiler vectorises; unsigned offsets as in ``_rb_row``)."""
+    ub = uint64(b)
+    un = uint64(n)
+    usz = uint64(sz)
+    uk = uint64(k)
+    m0 = 1 if i0 == 0 else 0
+    for m in range(m0, hw):
+        um = uint64(m)
+        i = ub + uint64(i0) + uint64(2) * um
+        kk = uk + um
+        free = maskf[i] == 0
+        w = SWf[i]
+        idg = (1.0 - w) * IDf[i]
+        RB[kk] = Pf[i]
+        RB[uint64(2) * usz + kk] = AEf[i]
+        RB[uint64(4) * usz + kk] = AEf[i - uint64(1)]
+        RB[uint64(6) * usz + kk] = ANf[i]
+        RB[uint64(8) * usz + kk] = ANf[i - un]
+        RB[uint64(10) * usz + kk] = idg if free else 0.0
+        RB[uint64(12) * usz + kk] = (idg * RRf[i] - w * psup) if free else -Pf[i]
+    if m0 == 1:
+        # node 0: its west neighbour is across the seam
+        i = ub
+        free = maskf[i] == 0
+        w = SWf[i]
+        idg = (1.0 - w) * IDf[i]
+        RB[uk] = Pf[i]
+        RB[uint64(2) * usz + uk] = AEf[i]
+        RB[uint64(4) * usz + uk] = AEf[i + un - uint64(1)]
+        RB[uint64(6) * usz + uk] = ANf[i]
+        RB[uint64(8) * usz + uk] = ANf[i - un]
+        RB[uint64(10) * usz + uk] = idg if free else 0.0
+        RB[uint64(12) * usz + uk] = (idg * RRf[i] - w * psup) if free else -Pf[i]
+
+
+@njit(cache=True, fastmath=_FM)
+def _scatter_row(Pf, RB, k, b, hw):
+    """Inverse of the pressure part of ``_gather_row`` for one colour of one row (natural index b = first node)."""
+    for m in range(hw):
+        um = uint64(m)
+        Pf[uint64(b) + uint64(2) * um] = RB[uint64(k) + um]
+
+
 @njit(cache=True)
 def sor_red_black(P, mask, AE, AN, ID, RR, SW, p_supply, omega, tol, max_iter, RB):
     """Projected red-black SOR of the Reynolds model (n_z >= 3); returns (iterations, final change).
@@ -435,26 +482,20 @@ def sor_red_black(P, mask, AE, AN, ID, RR, SW, p_supply, omega, tol, max_iter, R
     sz = n_z * hw
     psup = max(p_supply, 0.0)
     # gather: pressures and per-node coefficients into colour-contiguous storage
+    Pf = P.reshape(-1)
     for c in range(2):
         for j in range(n_z):
             i0 = (j + c) & 1
-            for m in range(hw):
-                i = i0 + 2 * m
-                k = c * sz + j * hw + m
-                RB[k] = P[j, i]
-                if 0 < j < n_z - 1:
-                    iw = i - 1 if i > 0 else n - 1
-                    idg, q = _node_coefficients(P, mask, ID, RR, SW, psup, j, i)
-                    RB[2 * sz + k] = AE[j, i]
-                    RB[4 * sz + k] = AE[j, iw]
-                    RB[6 * sz + k] = AN[j, i]
-                    RB[8 * sz + k] = AN[j - 1, i]
-                    RB[10 * sz + k] = idg
-                    RB[12 * sz + k] = q
-                else:
+            k = c * sz + j * hw
+            if 0 < j < n_z - 1:
+                _gather_row(RB, k, Pf, AE.reshape(-1), AN.reshape(-1), ID.reshape(-1), RR.reshape(-1), SW.reshape(-1),
+                            mask.reshape(-1), j * n, i0, hw, n, psup, sz)
+            else:
+                for m in range(hw):
+                    RB[k + m] = P[j, i0 + 2 * m]
                     for f in range(1, 7):
-                        RB[2 * f * sz + k] = 0.0
-                    RB[12 * sz + k] = -P[j, i]
+                        RB[2 * f * sz + k + m] = 0.0
+                    RB[12 * sz + k + m] = -P[j, i0 + 2 * m]
     # the seam column (n odd) with its coefficients, in the scratch after the two colours
     base = N_RB_ARRAYS * sz
     p_seam = RB[base:base + n_z]
@@ -554,9 +595,7 @@ def sor_red_black(P, mask, AE, AN, ID, RR, SW, p_supply, omega, tol, max_iter, R
             P[j, n - 1] = p_seam[j]
     for c in range(2):
         for j in range(n_z):
-            i0 = (j + c) & 1
-            for m in range(hw):
-                P[j, i0 + 2 * m] = RB[c * sz + j * hw + m]
+            _scatter_row(Pf, RB, c * sz + j * hw, j * n + ((j + c) & 1), hw)
     return it, change
 
 
@@ -607,12 +646,15 @@ def streamer_fill(P, G, mask, CE):
     for j in range(n_z):
         tot = 0.0
         start = -1
+        cav = False
         for i in range(n):
             G[j, i] = 1.0
             tot += CE[j, i]
-            if start < 0 and (P[j, i] > 0.0 or mask[j, i] != FREE):
+            full = P[j, i] > 0.0 or mask[j, i] != FREE
+            if start < 0 and full:
                 start = i
-        if start < 0 or tot == 0.0:
+            cav = cav or not full
+        if start < 0 or tot == 0.0 or not cav:
             continue
         if tot > 0.0:
             ip = start
