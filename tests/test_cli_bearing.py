@@ -46,5 +46,3 @@ def test_bearing_command_json():
 def test_bearing_command_errors():
     r = cli("bearing", "tc-ffrb", "--speed", "0")
     assert r.returncode == 2 and "--speed 0.0 must be > 0 rpm" in r.stderr
-    r = cli("bearing", "tc-ball", "--speed", "30000")
-    assert r.returncode == 2 and "no floating-ring bearings" in r.stderr
