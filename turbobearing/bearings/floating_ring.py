@@ -30,7 +30,7 @@ from turbobearing.bearings.interface import (
     OUT_FX, OUT_FY, OUT_HFX, OUT_HFY, OUT_HTZ, OUT_TZ, N_FORCE, Bearing, kinematics,
 )
 from turbobearing.bearings.specs import FloatingRingSpec
-from turbobearing.errors import ParameterError
+from turbobearing.errors import ParameterError, TurbobearingError
 from turbobearing.film import outputs as fo
 from turbobearing.film.contact import pack_contact
 from turbobearing.film.direct_flat import set_member_angles_flat
@@ -290,12 +290,34 @@ class FloatingRingBearing(Bearing):
         return np.array([0.0, 0.0, 0.0, 0.0, self.petroff_speed_ratio(t_i, t_o) * shaft_speed, t_i, t_o, 0.0])
 
     def start_state(self, load, speed, housing=(0.0, 0.0)):
-        """The steady operating point under ``load`` at ``speed`` (``steady_state``); at rest the ring
-        centred, films at their start temperatures, journal at the housing centre."""
+        """The steady operating point under ``load`` at ``speed`` (``steady_state``); at rest
+        (``speed = 0``), or at a creeping speed without a steady point, journal and ring resting on their
+        films' asperities (``rest_state``)."""
         if speed > 0.0:
-            ss = steady_state(self, load, speed, housing)
-            return ss.state, ss.journal
-        return self.initial_state(0.0), (float(housing[0]), float(housing[1]))
+            rest = rest_state(self, load, housing) if self._rough() else None
+            if rest is None or not self._resting(rest, load, speed, housing):
+                try:
+                    ss = steady_state(self, load, speed, housing)
+                    return ss.state, ss.journal
+                except TurbobearingError:
+                    # creeping shaft: where no steady point is found the bearing starts resting on its
+                    # asperities and the first milliseconds of the run settle it
+                    if rest is None:
+                        raise
+            return rest
+        return rest_state(self, load, housing)
+
+    def _resting(self, rest, load, speed, housing, share=0.01):
+        """True if at ``speed`` the films at the rest position add less than ``share`` of the load: the
+        shaft creeps, the journal still rests on its asperities (the steady-state root finder has no
+        hydrodynamic scale to work with there)."""
+        st, jour = rest
+        _, out = self.evaluate(st, kinematics((jour[0], jour[1], 0.0, 0.0), speed, (housing[0], housing[1], 0.0, 0.0)))
+        return math.hypot(out[OUT_FX] + load[0], out[OUT_FY] + load[1]) < share * max(math.hypot(load[0], load[1]), 1e-9)
+
+    def _rough(self) -> bool:
+        s = self.spec
+        return all(f.roughness_inner > 0.0 or f.roughness_outer > 0.0 for f in (s.inner, s.outer))
 
     def operating_geometry(self, t_inner, t_outer):
         """(D_i, c_i, D_o, c_o) in m at the given film temperatures (K)."""
@@ -386,6 +408,69 @@ def _from_unit_disc(x, y):
     return x * s, y * s
 
 
+def rest_state(bearing: FloatingRingBearing, load, housing=(0.0, 0.0)):
+    """Journal and ring at rest, each resting on its film's asperities (Greenwood–Tripp contact): the
+    journal sinks into the inner film along the ``load`` (N, the force the rotor puts on the journal)
+    until the contact carries it, the ring into the outer film until it carries the load and the ring's
+    weight. Ring not spinning, films at their start temperatures. Returns ``(states, journal (x, y))``.
+
+    A film without roughness has no contact model and cannot carry a load at rest (no hydrodynamic
+    pressure without motion): that is an error naming the roughness keys."""
+    from scipy.optimize import brentq
+
+    spec = bearing.spec
+    state = bearing.initial_state(0.0)
+    _, c_i, _, c_o = bearing.operating_geometry(state[S_TI], state[S_TO])
+    w = np.array([float(load[0]), float(load[1])])
+    if not np.all(np.isfinite(w)):
+        raise ParameterError(f"load = {tuple(load)} must be finite")
+    ring_load = w - np.array([0.0, spec.ring_mass * bearing.params[P_G]])
+    hx, hy = float(housing[0]), float(housing[1])
+    ws = bearing.workspace()
+
+    def carried(which, e, d, e_inner=0.0, d_inner=(0.0, -1.0)):
+        """Contact force of one film along the load direction d, the film's inner member displaced by e
+        clearances along d (the inner film relative to a ring at the housing centre)."""
+        st = state.copy()
+        if which == "inner":
+            jour = (hx + e * c_i * d[0], hy + e * c_i * d[1])
+        else:
+            st[S_X], st[S_Y] = hx + e * c_o * d[0], hy + e * c_o * d[1]
+            jour = (st[S_X] + e_inner * c_i * d_inner[0], st[S_Y] + e_inner * c_i * d_inner[1])
+        _, out = bearing.evaluate(st, kinematics((jour[0], jour[1], 0.0, 0.0), 0.0, (hx, hy, 0.0, 0.0)), ws)
+        if which == "inner":
+            return -(out[OUT_FX] * d[0] + out[OUT_FY] * d[1])
+        return out[OUT_HFX] * d[0] + out[OUT_HFY] * d[1]
+
+    def sink(which, force, e_inner=0.0, d_inner=(0.0, -1.0)):
+        mag = float(np.hypot(*force))
+        if mag == 0.0:
+            return 0.0, (0.0, -1.0)
+        d = (force[0] / mag, force[1] / mag)
+        film = spec.inner if which == "inner" else spec.outer
+        c = c_i if which == "inner" else c_o
+        sigma = 1.25 * math.hypot(film.roughness_inner, film.roughness_outer)
+        if sigma == 0.0:
+            raise ParameterError(
+                f"bearing {bearing.name!r}: at rest the {which} film carries its load ({mag:.3g} N) on its asperities, "
+                f"but [bearing.{which}] roughness_inner_um = roughness_outer_um = 0 (no contact model); give a roughness > 0 "
+                "or start at a speed > 0")
+        g = lambda e: carried(which, e, d, e_inner, d_inner) - mag
+        lo = max(0.0, 1.0 - 6.0 * sigma / c)  # no asperity touches below (LAMBDA_CONTACT)
+        hi = 1.0
+        while g(hi) < 0.0:
+            hi += 2.0 * sigma / c
+            if hi > 1.0 + 40.0 * sigma / c:
+                raise TurbobearingError(f"bearing {bearing.name!r}: the {which} film's asperities cannot carry {mag:.3g} N at rest")
+        return brentq(g, lo, hi, xtol=1e-12, rtol=1e-12), d
+
+    e_i, d_i = sink("inner", w)
+    e_o, d_o = sink("outer", ring_load, e_i, d_i)
+    state[S_X], state[S_Y] = hx + e_o * c_o * d_o[0], hy + e_o * c_o * d_o[1]
+    state[S_W] = 0.0
+    return state, (state[S_X] + e_i * c_i * d_i[0], state[S_Y] + e_i * c_i * d_i[1])
+
+
 class SteadyState:
     """Steady operating point of a floating-ring bearing under a constant journal load."""
 
@@ -411,8 +496,6 @@ def steady_state(bearing: FloatingRingBearing, load, speed, housing=(0.0, 0.0), 
     Residuals: journal force balance, ring force balance, ring torque balance, both energy balances.
     """
     from scipy.optimize import root
-
-    from turbobearing.errors import TurbobearingError
 
     wx, wy = (float(load[0]), float(load[1]))
     if not (math.isfinite(wx) and math.isfinite(wy)):

@@ -27,7 +27,7 @@ def _common(p):
 def register(sub):
     p = sub.add_parser("runup", help="linear run-up in time; results to DIR/results.h5")
     _common(p)
-    p.add_argument("--from", dest="speed_from", type=float, default=None, help="start speed (rpm; default from the model)")
+    p.add_argument("--from", dest="speed_from", type=float, default=None, help="start speed (rpm; default from the model; 0 starts from rest)")
     p.add_argument("--to", dest="speed_to", type=float, default=None, help="end speed (rpm; default from the model)")
     p.add_argument("--duration", type=float, default=None, help="run-up time (s; default from the model)")
     p.set_defaults(func=run_runup)
@@ -74,8 +74,6 @@ def run_runup(args):
         w0 = op.speed_start if args.speed_from is None else check_range("--from", args.speed_from, 0.0, unit=" rpm") * RPM
         w1 = op.speed_end if args.speed_to is None else check_range("--to", args.speed_to, 0.0, unit=" rpm") * RPM
         dur = op.duration if args.duration is None else check_range("--duration", args.duration, 0.0, lo_inclusive=False, unit=" s")
-        if w0 <= 0.0:
-            raise ParameterError("--from must be > 0 rpm: the bearings need a spinning shaft to start from their steady state")
         return SpeedProfile.runup(w0, w1, dur, **_drive(args, model))
 
     return _run(args, profile)
