@@ -219,7 +219,7 @@ def _pack_film(film, model, which, feed_holes):
     sigma = 1.25 * math.hypot(film.roughness_inner, film.roughness_outer)  # Gaussian rms ≈ 1.25 Ra
     contact = pack_contact(sigma=sigma)
     if model == "short":
-        return pack_short(feed=False, contact=contact), np.zeros(0)
+        return pack_short(feed=False, contact=contact, full_film=film.cavitation == "none"), np.zeros(0)
     if model == "database":
         from turbobearing.film.database_combined import get_combined, pack_combined
 
@@ -376,9 +376,10 @@ class FloatingRingBearing(Bearing):
                 yield (name, p[int(p[io]):int(p[io]) + int(p[il])], ws[int(p[iw]):int(p[iw]) + int(p[iwl])])
 
     def solver_counters(self, ws, reset=False):
-        """``{film: (calls, sweeps, memo hits)}`` counted by the direct Reynolds films in the bearing workspace
-        ``ws`` (e.g. the bearing's slice of an assembled system's workspaces); ``reset`` zeroes them after
-        reading. Calls minus memo hits are the solves."""
+        """``{film: (calls, sweeps, memo hits, near calls, their sweeps, reference refinements)}`` counted by the
+        direct Reynolds films in the bearing workspace ``ws`` (e.g. the bearing's slice of an assembled
+        system's workspaces); ``reset`` zeroes them after reading. Calls minus memo hits are the solves
+        (``film.direct_flat.solver_counters``)."""
         from turbobearing.film.direct_flat import reset_counters, solver_counters
 
         res = {}
