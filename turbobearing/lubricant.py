@@ -7,6 +7,8 @@ and the initial boiling point; outside 0–200 °C this module refuses to extrap
 Density: linear thermal expansion ρ(T) = ρ15 (1 − β (T − 15 °C)), β = 6.5e-4 1/K (typical of mineral
 and PAO base oils, ASTM D1250 tables give 6–7e-4 for this density class).
 Heat capacity: Cragoe's relation for petroleum oils, c_p = (1684 + 3.39 T[°C]) / sqrt(ρ15/1000) J/(kg K).
+Thermal conductivity: Cragoe's relation, k = 0.1172 (1 − 5.4e-4 T[°C]) / (ρ15/1000) W/(m K) (both from
+C. S. Cragoe, "Thermal properties of petroleum products", US Bureau of Standards Misc. Publ. 97, 1929).
 
 The built-in SAE grades are representative commercial oils of each grade (kinematic viscosity at 100 °C
 inside the SAE J300 window: 9.3–12.5 mm²/s for xW-30, 12.5–16.3 mm²/s for xW-40; 40 °C values as
@@ -35,7 +37,6 @@ class Oil:
     nu40: float  # mm²/s at 40 °C
     nu100: float  # mm²/s at 100 °C
     rho15: float  # kg/m³ at 15 °C
-    conductivity: float = 0.13  # W/(m K)
 
     def __post_init__(self):
         check_range(f"oil {self.name!r} nu40_cSt", self.nu40, 1.0, 2000.0)
@@ -86,6 +87,10 @@ class Oil:
         """J/(kg K) at temperature in K."""
         return oil_heat_capacity(self.rho15, self._check(temperature))
 
+    def conductivity(self, temperature):
+        """W/(m K) at temperature in K."""
+        return oil_conductivity(self.rho15, self._check(temperature))
+
 
 @njit(cache=True)
 def walther_nu(a, b, temperature):
@@ -101,6 +106,11 @@ def oil_density(rho15, temperature):
 @njit(cache=True)
 def oil_heat_capacity(rho15, temperature):
     return (1684.0 + 3.39 * (temperature - ZERO_CELSIUS)) / np.sqrt(rho15 / 1000.0)
+
+
+@njit(cache=True)
+def oil_conductivity(rho15, temperature):
+    return 0.1172 * (1.0 - 5.4e-4 * (temperature - ZERO_CELSIUS)) / (rho15 / 1000.0)
 
 
 @njit(cache=True)

@@ -4,18 +4,20 @@ The ring has its own states: position and velocity (x, y, vx, vy), spin ω_R, an
 temperatures (first-order thermal lags). Per evaluation:
 
 * operating clearances from the thermal expansion of shaft, ring and housing (seed 003 Table 3 and its
-  coefficients): the ring takes the mean of its two film temperatures, the shaft and housing their
-  given temperatures (or, when not given, that of the adjacent film);
+  coefficients): the ring at its node temperature of the heat-path network (``ffrb_thermal``), the
+  shaft and housing at their given temperatures (or, when not given, that of the adjacent film);
 * viscosities from the oil's Walther law at the film temperatures;
 * inner film (journal in ring, surfaces spinning at Ω_J and ω_R) and outer film (ring in housing,
-  ω_R and 0) from their film models;
+  ω_R and 0) from their film models; a central circumferential groove splits a short or table film
+  into two lands (``film.lands``);
 * oil reaches the inner film through the ring's feed holes; the centrifugal head of the spinning ring
   lowers the pressure at their inner end (seed 003 Eq. 10 for a ring spinning about its own axis):
   p_i = p_s − ρ ω_R² (r_o² − r_i²) / 2 (a negative value means the holes run dry: p_i = 0, flagged);
 * ring translation m r̈ = −F_inner + F_outer − m g ŷ, ring spin I ω̇ = T_inner,ring + T_outer,ring;
-* film temperature: energy balance of seed 000 Eq. 23 – friction power carried off by the film's side
-  flow – plus an optional conduction conductance G into the solids, T_eq = T_s + P / (ρ c_p Q + G),
-  reached with the time constant τ (τ dT/dt = T_eq − T). A temperature given in the model file is held.
+* film temperatures: equilibrium of the heat-path network of ``ffrb_thermal`` (side-flow convection,
+  journal, ring conduction between the films, housing), reached with the time constant τ
+  (τ dT/dt = T_eq − T); a film temperature the model file prescribes (a number or a table over shaft
+  speed) is used as given.
 """
 
 from __future__ import annotations
@@ -25,6 +27,7 @@ import math
 import numpy as np
 from numba import njit
 
+from turbobearing.bearings import ffrb_thermal as th_
 from turbobearing.bearings.interface import (
     FLOATING_RING, KIN_HVX, KIN_HVY, KIN_HX, KIN_HY, KIN_JVX, KIN_JVY, KIN_JX, KIN_JY, KIN_OMEGA,
     OUT_FX, OUT_FY, OUT_HFX, OUT_HFY, OUT_HTZ, OUT_TZ, N_FORCE, Bearing, kinematics,
@@ -34,16 +37,17 @@ from turbobearing.errors import ParameterError
 from turbobearing.film import outputs as fo
 from turbobearing.film.contact import pack_contact
 from turbobearing.film.direct_flat import set_member_angles_flat
-from turbobearing.film.dispatch import DIRECT, FILM_MODEL_IDS, film_kernel
+from turbobearing.film.dispatch import DIRECT, FILM_MODEL_IDS
+from turbobearing.film.lands import feed_length, grooved_film
 from turbobearing.film.short import feed_line_flow, pack_short
-from turbobearing.lubricant import oil_density, oil_dynamic_viscosity, oil_heat_capacity
+from turbobearing.lubricant import T_MAX_C, T_MIN_C, oil_density, oil_dynamic_viscosity, oil_heat_capacity
+from turbobearing.units import ZERO_CELSIUS
 
 # --- packed parameters ----------------------------------------------------------------------------
 (P_MASS, P_IP, P_G, P_DI, P_LI, P_CI, P_DO, P_LO, P_CO, P_OIL_A, P_OIL_B, P_OIL_RHO, P_PS, P_TS,
- P_TAU, P_GI, P_GO, P_T_SHAFT, P_T_HOUSING, P_T_REF, P_ALPHA_S, P_ALPHA_R, P_ALPHA_H, P_FIX_TI,
- P_FIX_TO, P_HOLES, P_SIGMA_I, P_SIGMA_O, P_MODEL_I, P_MODEL_O, P_OFF_I, P_LEN_I, P_OFF_O, P_LEN_O,
- P_WS_I, P_WSLEN_I, P_WS_O, P_WSLEN_O) = range(38)
-N_HEAD = 38
+ P_HOLES, P_SIGMA_I, P_SIGMA_O, P_MODEL_I, P_MODEL_O, P_GROOVE_I, P_GROOVE_O, P_OFF_I, P_LEN_I, P_OFF_O,
+ P_LEN_O, P_WS_I, P_WSLEN_I, P_WS_O, P_WSLEN_O, P_OFF_TH, P_LEN_TH, N_HEAD) = range(32)
+_OIL_LO, _OIL_HI = T_MIN_C + ZERO_CELSIUS, T_MAX_C + ZERO_CELSIUS
 
 # --- states ---------------------------------------------------------------------------------------
 S_X, S_Y, S_VX, S_VY, S_W, S_TI, S_TO, S_ANG = range(8)
@@ -62,13 +66,22 @@ _DIAG = (
     ("inner.clearance", "m"), ("outer.clearance", "m"), ("inner.supply_pressure", "Pa"),
     ("inner.cavitated_fraction", "-"), ("outer.cavitated_fraction", "-"),
     ("inner.contact", "-"), ("outer.contact", "-"), ("feed_starved", "-"),
+    # heat paths (ffrb_thermal): part temperatures, heat flows out of the films, inlet mixing
+    ("ring.temperature", "K"), ("shaft.temperature", "K"), ("housing.temperature", "K"),
+    ("inner.heat_to_oil", "W"), ("outer.heat_to_oil", "W"), ("inner.heat_to_shaft", "W"),
+    ("outer.heat_to_housing", "W"), ("ring.heat_conducted", "W"),
+    ("inner.inlet_temperature", "K"), ("inner.outlet_temperature", "K"),
+    ("outer.inlet_temperature", "K"), ("outer.outlet_temperature", "K"),
+    ("oil_temperature_out_of_range", "-"),
 )
 DIAG_NAMES = tuple(n for n, _ in _DIAG)
 DIAG_UNITS = tuple(u for _, u in _DIAG)
 D = {name: N_FORCE + i for i, name in enumerate(DIAG_NAMES)}
 (D_WR, D_RATIO, D_RX, D_RY, D_EPS_I, D_EPS_O, D_HMIN_I, D_HMIN_O, D_HS_I, D_HS_O, D_PMAX_I, D_PMAX_O,
  D_T_I, D_T_O, D_MU_I, D_MU_O, D_P_I, D_P_O, D_P, D_Q_I, D_Q_O, D_Q, D_C_I, D_C_O, D_PFEED, D_CAV_I,
- D_CAV_O, D_CONT_I, D_CONT_O, D_STARVED) = [D[n] for n in DIAG_NAMES]
+ D_CAV_O, D_CONT_I, D_CONT_O, D_STARVED, D_T_RING, D_T_SHAFT, D_T_HOUSING, D_HEAT_OIL_I, D_HEAT_OIL_O,
+ D_HEAT_SHAFT, D_HEAT_HOUSING, D_HEAT_RING, D_TIN_I, D_TOUT_I, D_TIN_O, D_TOUT_O,
+ D_OIL_RANGE) = [D[n] for n in DIAG_NAMES]
 N_OUT = N_FORCE + len(DIAG_NAMES)
 
 # Convergence tolerance of the direct Reynolds films (largest change per sweep relative to the pressure
@@ -83,14 +96,28 @@ DIRECT_FILM_TOL = 1e-11
 
 
 @njit(cache=True)
-def operating_geometry(p, t_inner, t_outer):
-    """(D_i, c_i, D_o, c_o) at the film temperatures: thermal growth of shaft, ring and housing."""
-    t_ring = 0.5 * (t_inner + t_outer)
-    t_shaft = p[P_T_SHAFT] if p[P_T_SHAFT] == p[P_T_SHAFT] else t_inner
-    t_house = p[P_T_HOUSING] if p[P_T_HOUSING] == p[P_T_HOUSING] else t_outer
-    grow_s = p[P_ALPHA_S] * (t_shaft - p[P_T_REF])
-    grow_r = p[P_ALPHA_R] * (t_ring - p[P_T_REF])
-    grow_h = p[P_ALPHA_H] * (t_house - p[P_T_REF])
+def thermal_block(p):
+    return p[int(p[P_OFF_TH]):int(p[P_OFF_TH]) + int(p[P_LEN_TH])]
+
+
+@njit(cache=True)
+def film_temperatures(p, state, speed):
+    """(T_i, T_o) the films run at: the prescribed temperatures where the model file gives them, else the states."""
+    th = thermal_block(p)
+    fix_i = th_.given_temperature(th, th_.TH_INNER, speed)
+    fix_o = th_.given_temperature(th, th_.TH_OUTER, speed)
+    return (state[S_TI] if fix_i != fix_i else fix_i), (state[S_TO] if fix_o != fix_o else fix_o)
+
+
+@njit(cache=True)
+def operating_geometry(p, t_inner, t_outer, speed):
+    """(D_i, c_i, D_o, c_o) at the film temperatures: thermal growth of shaft, ring (its node temperature
+    between the films) and housing at their temperatures for shaft ``speed``."""
+    th = thermal_block(p)
+    t_shaft, t_ring, t_house = th_.part_temperatures(th, p[P_OIL_RHO], speed, t_inner, t_outer)
+    grow_s = th[th_.TH_ALPHA_S] * (t_shaft - th[th_.TH_T_REF])
+    grow_r = th[th_.TH_ALPHA_R] * (t_ring - th[th_.TH_T_REF])
+    grow_h = th[th_.TH_ALPHA_H] * (t_house - th[th_.TH_T_REF])
     r_j = 0.5 * p[P_DI]
     r_ri = r_j + p[P_CI]  # ring bore
     r_ro = 0.5 * p[P_DO]  # ring outer surface
@@ -102,12 +129,11 @@ def operating_geometry(p, t_inner, t_outer):
 
 @njit(cache=True)
 def floating_ring_kernel(p, ws, state, kin, dstate, out):
-    t_i = state[S_TI]
-    t_o = state[S_TO]
-    d_i, c_i, d_o, c_o = operating_geometry(p, t_i, t_o)
+    w_j = kin[KIN_OMEGA]
+    t_i, t_o = film_temperatures(p, state, w_j)
+    d_i, c_i, d_o, c_o = operating_geometry(p, t_i, t_o, w_j)
     mu_i = oil_dynamic_viscosity(p[P_OIL_A:P_OIL_RHO + 1], t_i)
     mu_o = oil_dynamic_viscosity(p[P_OIL_A:P_OIL_RHO + 1], t_o)
-    w_j = kin[KIN_OMEGA]
     w_r = state[S_W]
 
     # centrifugal head across the feed holes (hole ends at the ring bore and the ring outer surface)
@@ -132,24 +158,27 @@ def floating_ring_kernel(p, ws, state, kin, dstate, out):
         set_member_angles_flat(p[oi:oi + li], ws[wi:wi + wli], 0.0, state[S_ANG])
     if model_o == DIRECT:
         set_member_angles_flat(p[oo:oo + lo], ws[wo:wo + wlo], state[S_ANG], 0.0)
-    film_kernel(model_i,
-                kin[KIN_JX] - state[S_X], kin[KIN_JY] - state[S_Y],
-                kin[KIN_JVX] - state[S_VX], kin[KIN_JVY] - state[S_VY],
-                w_j, w_r, d_i, p[P_LI], c_i, mu_i, p_feed, p[oi:oi + li], ws[wi:wi + wli], fi)
-    film_kernel(model_o,
-                state[S_X] - kin[KIN_HX], state[S_Y] - kin[KIN_HY],
-                state[S_VX] - kin[KIN_HVX], state[S_VY] - kin[KIN_HVY],
-                w_r, 0.0, d_o, p[P_LO], c_o, mu_o, p[P_PS], p[oo:oo + lo], ws[wo:wo + wlo], fo_)
+    grooved_film(model_i, p[P_GROOVE_I],
+                 kin[KIN_JX] - state[S_X], kin[KIN_JY] - state[S_Y],
+                 kin[KIN_JVX] - state[S_VX], kin[KIN_JVY] - state[S_VY],
+                 w_j, w_r, d_i, p[P_LI], c_i, mu_i, p_feed, p[oi:oi + li], ws[wi:wi + wli], fi)
+    grooved_film(model_o, p[P_GROOVE_O],
+                 state[S_X] - kin[KIN_HX], state[S_Y] - kin[KIN_HY],
+                 state[S_VX] - kin[KIN_HVX], state[S_VY] - kin[KIN_HVY],
+                 w_r, 0.0, d_o, p[P_LO], c_o, mu_o, p[P_PS], p[oo:oo + lo], ws[wo:wo + wlo], fo_)
 
-    # oil supplied at the film mid-plane (feed holes or groove) leaves both ends as Poiseuille flow;
-    # the supply pressure adds to the hydrodynamic peak (an upper bound of the superposed field). The
-    # direct Reynolds films carry their supply features themselves.
+    # oil supplied at the film mid-plane (feed holes or groove) leaves both ends as Poiseuille flow; on an
+    # ungrooved fast film the supply pressure adds to the hydrodynamic peak (an upper bound of the
+    # superposed field; grooved lands carry it in their field). The direct Reynolds films carry their
+    # supply features themselves.
     if p_feed > 0.0 and model_i != DIRECT:
-        fi[fo.Q_SIDE] += feed_line_flow(0.5 * d_i, p[P_LI], c_i, mu_i, p_feed, fi[fo.EPS])
-        fi[fo.P_MAX] += p_feed
+        fi[fo.Q_SIDE] += feed_line_flow(0.5 * d_i, feed_length(p[P_LI], p[P_GROOVE_I]), c_i, mu_i, p_feed, fi[fo.EPS])
+        if p[P_GROOVE_I] == 0.0:
+            fi[fo.P_MAX] += p_feed
     if p[P_PS] > 0.0 and model_o != DIRECT:
-        fo_[fo.Q_SIDE] += feed_line_flow(0.5 * d_o, p[P_LO], c_o, mu_o, p[P_PS], fo_[fo.EPS])
-        fo_[fo.P_MAX] += p[P_PS]
+        fo_[fo.Q_SIDE] += feed_line_flow(0.5 * d_o, feed_length(p[P_LO], p[P_GROOVE_O]), c_o, mu_o, p[P_PS], fo_[fo.EPS])
+        if p[P_GROOVE_O] == 0.0:
+            fo_[fo.P_MAX] += p[P_PS]
 
     m = p[P_MASS]
     dstate[S_X] = state[S_VX]
@@ -159,15 +188,16 @@ def floating_ring_kernel(p, ws, state, kin, dstate, out):
     dstate[S_W] = (fi[fo.T_OUTER] + fo_[fo.T_INNER]) / p[P_IP]
     dstate[S_ANG] = w_r
 
-    # energy balance of each film (seed 000 Eq. 23) with conduction, as a first-order lag
+    # heat paths (ffrb_thermal): the film temperatures relax to the network's equilibrium
     t_s = p[P_TS]
     rho = p[P_OIL_RHO]
-    g_i = oil_density(rho, t_i) * oil_heat_capacity(rho, t_i) * fi[fo.Q_SIDE] + p[P_GI]
-    g_o = oil_density(rho, t_o) * oil_heat_capacity(rho, t_o) * fo_[fo.Q_SIDE] + p[P_GO]
-    teq_i = t_s + fi[fo.POWER] / g_i if g_i > 0.0 else t_i
-    teq_o = t_s + fo_[fo.POWER] / g_o if g_o > 0.0 else t_o
-    dstate[S_TI] = 0.0 if p[P_FIX_TI] == p[P_FIX_TI] else (teq_i - t_i) / p[P_TAU]
-    dstate[S_TO] = 0.0 if p[P_FIX_TO] == p[P_FIX_TO] else (teq_o - t_o) / p[P_TAU]
+    th = thermal_block(p)
+    hb = np.empty(th_.N_HB)
+    th_.heat_balance(th, rho, w_j, t_s, oil_density(rho, t_i) * oil_heat_capacity(rho, t_i) * fi[fo.Q_SIDE],
+                     oil_density(rho, t_o) * oil_heat_capacity(rho, t_o) * fo_[fo.Q_SIDE], fi[fo.POWER], fo_[fo.POWER],
+                     t_i, t_o, hb)
+    dstate[S_TI] = (hb[th_.HB_TEQ_I] - state[S_TI]) / th[th_.TH_TAU]
+    dstate[S_TO] = (hb[th_.HB_TEQ_O] - state[S_TO]) / th[th_.TH_TAU]
 
     out[OUT_FX] = fi[fo.FX]
     out[OUT_FY] = fi[fo.FY]
@@ -207,23 +237,61 @@ def floating_ring_kernel(p, ws, state, kin, dstate, out):
     out[D_CONT_I] = fi[fo.CONTACT]
     out[D_CONT_O] = fo_[fo.CONTACT]
     out[D_STARVED] = starved
+    out[D_T_RING] = hb[th_.HB_T_RING]
+    out[D_T_SHAFT] = hb[th_.HB_T_SHAFT]
+    out[D_T_HOUSING] = hb[th_.HB_T_HOUSING]
+    out[D_HEAT_OIL_I] = hb[th_.HB_CONV_I]
+    out[D_HEAT_OIL_O] = hb[th_.HB_CONV_O]
+    out[D_HEAT_SHAFT] = hb[th_.HB_TO_SHAFT]
+    out[D_HEAT_HOUSING] = hb[th_.HB_TO_HOUSING]
+    out[D_HEAT_RING] = hb[th_.HB_THROUGH_RING]
+    # Couette flow carried round past the feed (lands only, for a grooved film)
+    q_c_i = 0.25 * abs(w_j + w_r) * d_i * c_i * feed_length(p[P_LI], p[P_GROOVE_I])
+    q_c_o = 0.25 * abs(w_r) * d_o * c_o * feed_length(p[P_LO], p[P_GROOVE_O])
+    out[D_TIN_I], out[D_TOUT_I] = th_.inlet_outlet(t_i, t_s, fi[fo.Q_SIDE], q_c_i)
+    out[D_TIN_O], out[D_TOUT_O] = th_.inlet_outlet(t_o, t_s, fo_[fo.Q_SIDE], q_c_o)
+    hot = max(t_i, t_o, hb[th_.HB_TEQ_I], hb[th_.HB_TEQ_O])
+    cold = min(t_i, t_o, hb[th_.HB_TEQ_I], hb[th_.HB_TEQ_O])
+    out[D_OIL_RANGE] = 1.0 if (hot > _OIL_HI or cold < _OIL_LO) else 0.0
 
 
-def _pack_film(film, model, which, feed_holes):
+def _refuse_unrepresentable(film, model, where, feed_holes):
+    """The short and table films represent a central supply groove (two lands) and a mid-plane feed line;
+    anything else would be silently ignored: refuse it, naming the key."""
+    fast = f"{where}.film = {model!r}"
+    if film.axial_grooves:
+        raise ParameterError(f"{fast} cannot represent axial grooves ({where}.axial_groove): use film = 'reynolds'")
+    if film.cavitation != "reynolds":
+        raise ParameterError(f"{fast} has the Reynolds (Gümbel) cavitation condition only; {where}.cavitation = "
+                             f"{film.cavitation!r} needs film = 'reynolds'")
+    if feed_holes is not None and feed_holes.axial_position != 0.0:
+        raise ParameterError(f"{fast} feeds at the film mid-plane; feed_holes.axial_position_mm = "
+                             f"{feed_holes.axial_position * 1e3:g} needs film = 'reynolds'")
+
+
+def _pack_film(film, model, which, feed_holes, where=""):
     """(packed parameters, workspace) of one film for its model.
 
-    Closed forms and tables get the supply as a mid-plane feed line added by the bearing kernel; the
+    Closed forms and tables get the supply as a mid-plane feed line added by the bearing kernel and a
+    central circumferential groove as two lands (``film.lands``; the table is read at the land's L/D); the
     direct Reynolds film gets the real features: axial grooves of the ring bore, the feed holes (inner
     film: on the ring bore; outer film: on the ring surface) and a central circumferential groove.
     """
     sigma = 1.25 * math.hypot(film.roughness_inner, film.roughness_outer)  # Gaussian rms ≈ 1.25 Ra
     contact = pack_contact(sigma=sigma)
+    if model in ("short", "database"):
+        _refuse_unrepresentable(film, model, where or which, feed_holes)
     if model == "short":
-        return pack_short(feed=False, contact=contact), np.zeros(0)
+        return pack_short(feed=False, edge_feed=film.circumferential_groove_width > 0, contact=contact), np.zeros(0)
     if model == "database":
-        from turbobearing.film.database_combined import get_combined, pack_combined
+        from turbobearing.film.database_combined import DEFAULT_LD, get_combined, pack_combined
 
-        return pack_combined(get_combined(), film.length / film.diameter, contact=contact), np.zeros(0)
+        ld = (film.length - film.circumferential_groove_width) / (2.0 if film.circumferential_groove_width > 0 else 1.0) / film.diameter
+        if not DEFAULT_LD[0] <= ld <= DEFAULT_LD[-1]:
+            what = "land length / diameter" if film.circumferential_groove_width > 0 else "length / diameter"
+            raise ParameterError(f"{where or which}: {what} = {ld:.3g} is outside the database's range "
+                                 f"[{DEFAULT_LD[0]:g}, {DEFAULT_LD[-1]:g}]; use film = 'short' or 'reynolds'")
+        return pack_combined(get_combined(), ld, contact=contact), np.zeros(0)
     from turbobearing.film import geometry as fg
     from turbobearing.film.direct_flat import pack_reynolds_flat
 
@@ -252,57 +320,68 @@ class FloatingRingBearing(Bearing):
     def __init__(self, spec: FloatingRingSpec, gravity=9.81):
         super().__init__(spec.name, spec.node)
         self.spec = spec
-        th = spec.thermal
-        nan = float("nan")
-        prm_i, ws_i = _pack_film(spec.inner, spec.inner.model, "inner", spec.feed_holes)
-        prm_o, ws_o = _pack_film(spec.outer, spec.outer.model, "outer", spec.feed_holes)
+        where = f"bearing {spec.name!r}"
+        prm_i, ws_i = _pack_film(spec.inner, spec.inner.model, "inner", spec.feed_holes, f"{where} inner")
+        prm_o, ws_o = _pack_film(spec.outer, spec.outer.model, "outer", spec.feed_holes, f"{where} outer")
+        prm_th = th_.pack_thermal(spec.thermal, spec.inner, spec.outer)
         head = np.zeros(N_HEAD)
         a, b = spec.oil.walther
         head[[P_MASS, P_IP, P_G]] = spec.ring_mass, spec.ring_polar_inertia, gravity
         head[[P_DI, P_LI, P_CI]] = spec.inner.diameter, spec.inner.length, spec.inner.clearance
         head[[P_DO, P_LO, P_CO]] = spec.outer.diameter, spec.outer.length, spec.outer.clearance
         head[[P_OIL_A, P_OIL_B, P_OIL_RHO]] = a, b, spec.oil.rho15
-        head[[P_PS, P_TS, P_TAU, P_GI, P_GO]] = spec.supply_pressure, spec.supply_temperature, th.time_constant, th.conductance, th.conductance
-        head[P_T_SHAFT] = nan if th.shaft is None else th.shaft
-        head[P_T_HOUSING] = nan if th.housing is None else th.housing
-        head[[P_T_REF, P_ALPHA_S, P_ALPHA_R, P_ALPHA_H]] = th.reference, th.expansion_shaft, th.expansion_ring, th.expansion_housing
-        head[P_FIX_TI] = nan if th.inner_film is None else th.inner_film
-        head[P_FIX_TO] = nan if th.outer_film is None else th.outer_film
+        head[[P_PS, P_TS]] = spec.supply_pressure, spec.supply_temperature
         head[P_HOLES] = 0 if spec.feed_holes is None else spec.feed_holes.count
         head[P_SIGMA_I] = math.hypot(spec.inner.roughness_inner, spec.inner.roughness_outer)
         head[P_SIGMA_O] = math.hypot(spec.outer.roughness_inner, spec.outer.roughness_outer)
         head[P_MODEL_I] = FILM_MODEL_IDS[spec.inner.model]
         head[P_MODEL_O] = FILM_MODEL_IDS[spec.outer.model]
+        head[P_GROOVE_I] = spec.inner.circumferential_groove_width / spec.inner.length
+        head[P_GROOVE_O] = spec.outer.circumferential_groove_width / spec.outer.length
         head[[P_OFF_I, P_LEN_I]] = N_HEAD, prm_i.size
         head[[P_OFF_O, P_LEN_O]] = N_HEAD + prm_i.size, prm_o.size
+        head[[P_OFF_TH, P_LEN_TH]] = N_HEAD + prm_i.size + prm_o.size, prm_th.size
         self._ws0 = np.concatenate([ws_i, ws_o])  # film workspaces: warm starts of direct Reynolds films
         head[[P_WS_I, P_WSLEN_I, P_WS_O, P_WSLEN_O]] = 0, ws_i.size, ws_i.size, ws_o.size
-        self.params = np.concatenate([head, prm_i, prm_o])
+        self.params = np.concatenate([head, prm_i, prm_o, prm_th])
 
     def workspace(self):
         return self._ws0.copy()
 
     def initial_state(self, shaft_speed=0.0):
-        """Ring centred, spinning at the isothermal Petroff speed ratio, films at supply temperature."""
+        """Ring centred, spinning at the Petroff speed ratio, films at their prescribed temperatures at this
+        speed or at supply temperature."""
         s = self.spec
-        t_i = s.thermal.inner_film if s.thermal.inner_film is not None else s.supply_temperature
-        t_o = s.thermal.outer_film if s.thermal.outer_film is not None else s.supply_temperature
-        return np.array([0.0, 0.0, 0.0, 0.0, self.petroff_speed_ratio(t_i, t_o) * shaft_speed, t_i, t_o, 0.0])
+        _, _, fix_i, fix_o = s.thermal.at(shaft_speed)
+        t_i = fix_i if fix_i is not None else s.supply_temperature
+        t_o = fix_o if fix_o is not None else s.supply_temperature
+        return np.array([0.0, 0.0, 0.0, 0.0, self.petroff_speed_ratio(t_i, t_o, shaft_speed) * shaft_speed, t_i, t_o, 0.0])
 
-    def operating_geometry(self, t_inner, t_outer):
-        """(D_i, c_i, D_o, c_o) in m at the given film temperatures (K)."""
-        return operating_geometry(self.params, float(t_inner), float(t_outer))
+    def operating_geometry(self, t_inner, t_outer, speed=0.0):
+        """(D_i, c_i, D_o, c_o) in m at the given film temperatures (K) and shaft speed (rad/s; it picks
+        the shaft and housing temperatures of tables over speed)."""
+        return operating_geometry(self.params, float(t_inner), float(t_outer), float(speed))
+
+    def part_temperatures(self, t_inner, t_outer, speed=0.0):
+        """(shaft, ring, housing) temperatures (K) with the films at t_inner, t_outer (K)."""
+        return th_.part_temperatures(thermal_block(self.params), self.params[P_OIL_RHO], float(speed), float(t_inner),
+                                     float(t_outer))
 
     def viscosities(self, t_inner, t_outer):
         return self.spec.oil.dynamic_viscosity(t_inner), self.spec.oil.dynamic_viscosity(t_outer)
 
-    def petroff_speed_ratio(self, t_inner, t_outer):
+    def petroff_speed_ratio(self, t_inner, t_outer, speed=0.0):
         """Ω_R/Ω_J of concentric films from the balance of their Couette torques:
-        1 / (1 + (μ_o/μ_i)(c_i/c_o)(R_o/R_i)³(L_o/L_i))."""
-        d_i, c_i, d_o, c_o = self.operating_geometry(t_inner, t_outer)
+        1 / (1 + (μ_o/μ_i)(c_i/c_o)(R_o/R_i)³(L_o/L_i)), L the sheared (land) lengths."""
+        d_i, c_i, d_o, c_o = self.operating_geometry(t_inner, t_outer, speed)
         mu_i, mu_o = self.viscosities(t_inner, t_outer)
-        s = self.spec
-        return 1.0 / (1.0 + (mu_o / mu_i) * (c_i / c_o) * (d_o / d_i) ** 3 * (s.outer.length / s.inner.length))
+        l_i, l_o = (self._sheared_length(f) for f in (self.spec.inner, self.spec.outer))
+        return 1.0 / (1.0 + (mu_o / mu_i) * (c_i / c_o) * (d_o / d_i) ** 3 * (l_o / l_i))
+
+    @staticmethod
+    def _sheared_length(film):
+        """Length of the film that carries shear: the lands of a grooved film (the groove is deep)."""
+        return film.length - film.circumferential_groove_width
 
     def film_coefficients(self, state, kin, ws=None):
         """Linearised stiffness and damping (2×2, N/m and N s/m) of each film at this state:
@@ -315,23 +394,23 @@ class FloatingRingBearing(Bearing):
         state = np.asarray(state, dtype=float)
         kin = np.asarray(kin, dtype=float)
         out = self.evaluate(state, kin, ws)[1]
-        d_i, c_i, d_o, c_o = self.operating_geometry(state[S_TI], state[S_TO])
+        d_i, c_i, d_o, c_o = self.operating_geometry(out[D_T_I], out[D_T_O], kin[KIN_OMEGA])
         films = {
-            "inner": (P_MODEL_I, P_OFF_I, P_LEN_I, P_WS_I, P_WSLEN_I, kin[KIN_JX] - state[S_X], kin[KIN_JY] - state[S_Y],
+            "inner": (P_MODEL_I, P_GROOVE_I, P_OFF_I, P_LEN_I, P_WS_I, P_WSLEN_I, kin[KIN_JX] - state[S_X], kin[KIN_JY] - state[S_Y],
                       kin[KIN_JVX] - state[S_VX], kin[KIN_JVY] - state[S_VY], kin[KIN_OMEGA], state[S_W], d_i, p[P_LI],
                       c_i, out[D_MU_I], out[D_PFEED]),
-            "outer": (P_MODEL_O, P_OFF_O, P_LEN_O, P_WS_O, P_WSLEN_O, state[S_X] - kin[KIN_HX], state[S_Y] - kin[KIN_HY],
+            "outer": (P_MODEL_O, P_GROOVE_O, P_OFF_O, P_LEN_O, P_WS_O, P_WSLEN_O, state[S_X] - kin[KIN_HX], state[S_Y] - kin[KIN_HY],
                       state[S_VX] - kin[KIN_HVX], state[S_VY] - kin[KIN_HVY], state[S_W], 0.0, d_o, p[P_LO], c_o,
                       out[D_MU_O], p[P_PS]),
         }
         result = {}
-        for name, (im, io, il, iw, iwl, ex, ey, vx, vy, w_in, w_out, D, L, c, mu, ps) in films.items():
+        for name, (im, ig, io, il, iw, iwl, ex, ey, vx, vy, w_in, w_out, D, L, c, mu, ps) in films.items():
             model = int(p[im])
             prm = p[int(p[io]):int(p[io]) + int(p[il])]
             fws = ws[int(p[iw]):int(p[iw]) + int(p[iwl])]
 
-            def kernel(*a, model=model):
-                film_kernel(model, *a)
+            def kernel(*a, model=model, groove=p[ig]):
+                grooved_film(model, groove, *a)
 
             K, C, _ = dynamic_coefficients(kernel, prm, fws, ex, ey, vx, vy, w_in, w_out, D=D, L=L, c=c, mu=mu, p_s=ps)
             result[name] = (K, C)
@@ -415,18 +494,19 @@ def steady_state(bearing: FloatingRingBearing, load, speed, housing=(0.0, 0.0), 
     t0 = spec.supply_temperature
     f_scale = max(math.hypot(wx, wy) + spec.ring_mass * bearing.params[P_G], 1e-3)
     ws = bearing.workspace()
-    petroff = bearing.petroff_speed_ratio(t0, t0)
-    d_i, c_i, d_o, c_o = bearing.operating_geometry(t0, t0)
+    petroff = bearing.petroff_speed_ratio(t0, t0, speed)
+    d_i, c_i, d_o, c_o = bearing.operating_geometry(t0, t0, speed)
     mu_i, _ = bearing.viscosities(t0, t0)
     t_scale = mu_i * (0.5 * d_i) ** 3 * spec.inner.length * speed / c_i * 2 * math.pi  # Petroff torque
 
-    fix_i, fix_o = spec.thermal.inner_film, spec.thermal.outer_film
+    _, _, fix_i, fix_o = spec.thermal.at(speed)
+    tau = spec.thermal.time_constant
 
     def unpack(u):
         # a film temperature the model file fixes is not an unknown (its residual is identically zero)
         t_i = fix_i if fix_i is not None else t0 + 10.0 * u[5]
         t_o = fix_o if fix_o is not None else t0 + 10.0 * u[6]
-        _, ci, _, co = bearing.operating_geometry(t_i, t_o)
+        _, ci, _, co = bearing.operating_geometry(t_i, t_o, speed)
         rx, ry = _unit_disc(u[2], u[3])
         jx, jy = _unit_disc(u[0], u[1])
         ring = (housing[0] + co * rx, housing[1] + co * ry)
@@ -444,8 +524,8 @@ def steady_state(bearing: FloatingRingBearing, load, speed, housing=(0.0, 0.0), 
             ds[S_VX] * spec.ring_mass / f_scale,
             ds[S_VY] * spec.ring_mass / f_scale,
             ds[S_W] * spec.ring_polar_inertia / t_scale,
-            ds[S_TI] * bearing.params[P_TAU] / 10.0,
-            ds[S_TO] * bearing.params[P_TAU] / 10.0,
+            ds[S_TI] * tau / 10.0,
+            ds[S_TO] * tau / 10.0,
         ])
 
     # first guess: both films at eps 0.3, 45° ahead of the load direction, Petroff ring speed

@@ -9,8 +9,11 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+import numpy as np
+
 from turbobearing.errors import ParameterError, check_range
-from turbobearing.lubricant import Oil
+from turbobearing.lubricant import T_MAX_C, T_MIN_C, Oil
+from turbobearing.units import ZERO_CELSIUS
 
 FILM_MODELS = ("short", "database", "reynolds")
 CAVITATION_MODELS = ("reynolds", "jfo")
@@ -83,28 +86,96 @@ class FeedHoles:
 
 
 @dataclass(frozen=True)
-class ThermalSpec:
-    """Temperatures (K) of the parts and their expansion coefficients (1/K) for operating clearances.
+class SpeedTable:
+    """A temperature (K) given over shaft speed (rad/s): linear between the points, the end values held
+    beyond them (seed 003 Table 3 gives two speeds)."""
 
-    Defaults are seed 003's coefficients: steel shaft 9.0e-6, bronze ring 1.1e-5, cast-iron housing 2.04e-5.
-    ``None`` film temperatures mean "solve the energy balance" (seed 000 Eq. 23). ``conductance`` is the
-    heat each film conducts into the solids per kelvin above supply besides what its oil carries off
-    (seed 000 neglects it; 1 W/K stands for a film-to-solid coefficient of a few kW/(m² K) over the film
-    surfaces of a passenger-car turbocharger bearing); ``time_constant`` is the lag of the film
-    temperatures in time simulation (the heat capacity of the ring and nearby solids over the
-    convective conductance: tenths of a second for a 6 g ring and a few W/K).
+    speeds: tuple[float, ...]
+    values: tuple[float, ...]
+
+    def __call__(self, speed: float) -> float:
+        return float(np.interp(abs(speed), self.speeds, self.values))
+
+    def check(self, name: str, lo_c: float, hi_c: float) -> None:
+        if len(self.speeds) != len(self.values) or len(self.speeds) < 1:
+            raise ParameterError(f"{name}: speed_rpm and C must have the same number (>= 1) of entries")
+        if any(b <= a for a, b in zip(self.speeds, self.speeds[1:])) or self.speeds[0] < 0.0:
+            raise ParameterError(f"{name}: speed_rpm = {[round(s * 30 / math.pi, 6) for s in self.speeds]} must be >= 0 "
+                                 "and strictly increasing")
+        for i, v in enumerate(self.values):
+            check_range(f"{name}.C[{i}]", v - ZERO_CELSIUS, lo_c, hi_c, unit=" °C")
+
+
+Temperature = float | SpeedTable | None  # K, K over speed, or not given
+
+
+def temperature_at(t: Temperature, speed: float) -> float | None:
+    """A given temperature (K) at shaft ``speed`` (rad/s); None when not given."""
+    if t is None:
+        return None
+    return t(speed) if isinstance(t, SpeedTable) else float(t)
+
+
+# Solid parts may be hotter than the oil can be (a turbine-side housing); oil temperatures are held to
+# the range where the viscosity law is trusted (turbobearing.lubricant: 0-200 °C).
+PART_RANGE_C = (-50.0, 400.0)
+OIL_RANGE_C = (T_MIN_C, T_MAX_C)
+
+
+@dataclass(frozen=True)
+class ThermalSpec:
+    """Temperatures of the parts, their expansion coefficients (1/K) and the heat-path data.
+
+    Each temperature is a number (K), a ``SpeedTable`` over shaft speed or None. ``shaft`` and ``housing``
+    given are boundary temperatures (seed 003 Table 3); omitted, the part is a lumped node whose only
+    heat path is its film (an adiabatic wall at that film's temperature). ``inner_film`` / ``outer_film``
+    given are prescribed (seed 003's method); omitted, they follow from the heat balance of
+    ``turbobearing.bearings.ffrb_thermal``. Expansion defaults are seed 003's: steel shaft 9.0e-6, bronze
+    ring 1.1e-5, cast-iron housing 2.04e-5.
+
+    Heat paths: ``film_nusselt`` is the Nusselt number (hydraulic diameter 2c) of the film-to-wall
+    coefficient h = Nu k / (2 c), 7.54 for laminar flow between isothermal parallel plates (Shah & London
+    1978); ``ring_conductivity`` (W/(m K)) the ring's radial conduction (leaded tin bronze ~50);
+    ``shaft_conductance`` / ``housing_conductance`` (W/K), when given, replace the film-to-journal /
+    film-to-housing conductance h A of the correlation. ``time_constant`` is the lag of the film
+    temperatures in time simulation (heat capacity of the ring and nearby solids over their conductance:
+    tenths of a second for a 6 g ring and a few W/K).
     """
 
-    shaft: float | None = None
-    housing: float | None = None
-    inner_film: float | None = None
-    outer_film: float | None = None
+    shaft: Temperature = None
+    housing: Temperature = None
+    inner_film: Temperature = None
+    outer_film: Temperature = None
     reference: float = 293.15
     expansion_shaft: float = 9.0e-6
     expansion_ring: float = 1.1e-5
     expansion_housing: float = 2.04e-5
-    conductance: float = 1.0  # W/K per film
+    film_nusselt: float = 7.54
+    ring_conductivity: float = 50.0  # W/(m K)
+    shaft_conductance: float | None = None  # W/K
+    housing_conductance: float | None = None  # W/K
     time_constant: float = 0.2  # s
+
+    def check(self, where: str) -> None:
+        for name, t, (lo, hi) in (("shaft", self.shaft, PART_RANGE_C), ("housing", self.housing, PART_RANGE_C),
+                                  ("inner_film", self.inner_film, OIL_RANGE_C),
+                                  ("outer_film", self.outer_film, OIL_RANGE_C)):
+            key = f"{where} thermal.{name}_C"
+            if isinstance(t, SpeedTable):
+                t.check(key, lo, hi)
+            elif t is not None:
+                check_range(key, t - ZERO_CELSIUS, lo, hi, unit=" °C")
+        check_range(f"{where} thermal.film_nusselt", self.film_nusselt, 0.0)
+        check_range(f"{where} thermal.ring_conductivity_W_per_mK", self.ring_conductivity, 0.0, unit=" W/(m K)")
+        for name, g in (("shaft_conductance_W_per_K", self.shaft_conductance),
+                        ("housing_conductance_W_per_K", self.housing_conductance)):
+            if g is not None:
+                check_range(f"{where} thermal.{name}", g, 0.0, unit=" W/K")
+        check_range(f"{where} thermal.time_constant", self.time_constant, 0.0, lo_inclusive=False, unit=" s")
+
+    def at(self, speed: float) -> tuple[float | None, float | None, float | None, float | None]:
+        """(shaft, housing, inner film, outer film) temperatures (K) given at shaft ``speed`` (rad/s)."""
+        return tuple(temperature_at(t, speed) for t in (self.shaft, self.housing, self.inner_film, self.outer_film))
 
 
 @dataclass(frozen=True)
@@ -150,8 +221,7 @@ class FloatingRingSpec:
                 f"inner diameter {self.ring_inner_diameter * 1e3:g} mm (journal diameter + 2 × inner clearance)"
             )
         check_range(f"{where} supply_pressure", self.supply_pressure, 0.0, 1e8, scale=1e6, unit=" MPa")
-        check_range(f"{where} thermal.conductance", self.thermal.conductance, 0.0, unit=" W/K")
-        check_range(f"{where} thermal.time_constant", self.thermal.time_constant, 0.0, lo_inclusive=False, unit=" s")
+        self.thermal.check(where)
         check_range(f"{where} ring.mass", self.ring_mass, 0.0, lo_inclusive=False)
         check_range(f"{where} ring.polar_inertia", self.ring_polar_inertia, 0.0, lo_inclusive=False)
         check_range(f"{where} ring.transverse_inertia", self.ring_transverse_inertia, 0.0, lo_inclusive=False)

@@ -18,7 +18,13 @@ Friction: Couette shear mu (U_out - U_in)/h over the full film and ``cav_shear``
 cavitated half (1 = clearance still full of oil, the classical assumption; 0 = no shear in the
 cavitated half), plus the pressure part -(e/2) F_t acting on each member (seed 000 Eq. 18).
 Supply: with ``feed=True`` the oil is fed by a mid-plane line at p_s; its axial Poiseuille flow is
-added to Q_SIDE/Q_IN (it carries no net force).  Otherwise p_s is ignored.
+added to Q_SIDE/Q_IN (it carries no net force).  With ``edge_feed=True`` the film is one land of a
+grooved film (``film.lands``), held at p_s along one edge: the supply field p_s (1 − ζ) (ζ = 0 at the
+groove, 1 at the film end) is superposed on the short-bearing field K ζ (1 − ζ) before the Gümbel
+truncation, p = max(0, (1 − ζ)(K ζ + p_s)), so the supply keeps part of the diverging film full
+(a well-fed land carries up to twice the π-film force).  Its axial integral has a closed form in each
+direction φ; the circumferential integral is a midpoint rule of ``N_FED`` points.  Otherwise p_s is
+ignored.
 
 Kernel (same signature as every film kernel, see ``turbobearing.film``)::
 
@@ -32,31 +38,36 @@ import math
 import numpy as np
 from numba import njit
 
-from turbobearing.errors import check_range
+from turbobearing.errors import ParameterError, check_range
 from turbobearing.film import outputs as o
 from turbobearing.film.contact import C_KE, C_MU, C_SIGMA, N_CONTACT, circle_contact_force, pack_contact
 from turbobearing.film.kinematics import TWO_PI, line_of_centres, rt_to_xy
 from turbobearing.film.lumped_outputs import write_lumped_outputs
 
 # Packed parameters of the short-bearing kernel.
-S_EPS_MAX, S_CAV_SHEAR, S_FEED, S_CONTACT = 0, 1, 2, 3
+S_EPS_MAX, S_CAV_SHEAR, S_FEED, S_EDGE_FEED, S_CONTACT = 0, 1, 2, 3, 4
 N_SHORT = S_CONTACT + N_CONTACT
+N_FED = 192  # midpoint nodes around a fed land (force error ~1e-5, measured against 4x the nodes)
 
 EPS_CLOSED_FORM = 0.02  # below: Gauss–Legendre (cancellation of the closed forms ~ 1e-16 / eps^2)
 _GL_X, _GL_W = np.polynomial.legendre.leggauss(20)
 
 
-def pack_short(eps_max=0.999, cav_shear=1.0, feed=False, contact=None):
+def pack_short(eps_max=0.999, cav_shear=1.0, feed=False, edge_feed=False, contact=None):
     """Packed parameter array for ``short_film``.
 
     eps_max: hydrodynamics is evaluated at min(eps, eps_max) (the CONTACT flag is raised above);
     cav_shear: fraction of full-film shear carried by the cavitated half film, in [0, 1];
-    feed: mid-plane supply line at p_s (adds its Poiseuille flow); contact: ``pack_contact(...)``.
+    feed: mid-plane supply line at p_s (adds its Poiseuille flow); edge_feed: the film is a land held at
+    p_s along one edge (superposed before the cavitation condition); contact: ``pack_contact(...)``.
     """
+    if feed and edge_feed:
+        raise ParameterError("pack_short: feed (mid-plane line) and edge_feed (a land's groove edge) exclude each other")
     prm = np.zeros(N_SHORT)
     prm[S_EPS_MAX] = check_range("eps_max", eps_max, 0.0, 1.0, lo_inclusive=False, hi_inclusive=False)
     prm[S_CAV_SHEAR] = check_range("cav_shear", cav_shear, 0.0, 1.0)
     prm[S_FEED] = 1.0 if feed else 0.0
+    prm[S_EDGE_FEED] = 1.0 if edge_feed else 0.0
     prm[S_CONTACT:] = pack_contact() if contact is None else contact
     return prm
 
@@ -135,6 +146,63 @@ def _peak_angle(eps, phi0):
 
 
 @njit(cache=True, nogil=True)
+def fed_land(eps, a, b, L, c, mu, p_s):
+    """(∫ p cos φ, ∫ p sin φ) dφ dz per unit radius, p_max, its angle φ and the cavitated area fraction of
+    a land of length L held at p_s along one edge; φ from h_max, p as in the module docstring."""
+    k0 = 6.0 * mu * L * L / (c * c)
+    fr = 0.0
+    ft = 0.0
+    pmax = p_s
+    phi_pk = 0.0
+    cav = 0.0
+    dphi = TWO_PI / N_FED
+    for k in range(N_FED):
+        phi = (k + 0.5) * dphi
+        s = math.sin(phi)
+        cph = math.cos(phi)
+        w = 1.0 + eps * cph
+        kk = k0 * (a * s - b * cph) / (w * w * w)
+        if kk >= -p_s:  # full film across the land
+            i_z = kk / 6.0 + 0.5 * p_s
+            if kk > p_s:  # interior peak of (1 - z)(K z + p_s)
+                pk = (kk + p_s) ** 2 / (4.0 * kk)
+                if pk > pmax:
+                    pmax = pk
+                    phi_pk = phi
+        else:  # cavitated beyond z_c = p_s / |K|
+            zc = p_s / -kk
+            i_z = p_s * zc - 0.5 * (p_s - kk) * zc * zc - kk * zc * zc * zc / 3.0
+            cav += 1.0 - zc
+        fr += i_z * cph
+        ft += i_z * s
+    return fr * L * dphi, ft * L * dphi, pmax, phi_pk, cav / N_FED
+
+
+@njit(cache=True, nogil=True)
+def supply_effect(ex, ey, vex, vey, w_in, w_out, D, L, c, mu, p_s, eps_max):
+    """Change of the force (fx, fy; N) and of the tangential force (N) of a short land when it is held at
+    p_s along one edge instead of at 0 (``fed_land`` minus the π-film), with p_max and the cavitated
+    fraction of the fed land: the supply's effect on the cavitated film, for films that carry none."""
+    R = 0.5 * D
+    eps_true, cp, sp, eps_dot, eps_psi_dot = line_of_centres(ex, ey, vex, vey, c)
+    eps = min(eps_true, eps_max)
+    a = 0.5 * (w_in + w_out) * eps - eps_psi_dot
+    b = eps_dot
+    fr1, ft1, pmax, _, cav = fed_land(eps, a, b, L, c, mu, p_s)
+    fr0 = 0.0
+    ft0 = 0.0
+    if math.hypot(a, b) > 0.0:
+        i_sc, i_cc, i_ss, _ = half_film_integrals(eps, math.atan2(b, a))
+        kf = mu * R * L**3 / (c * c)
+        fr0 = kf * (a * i_sc - b * i_cc)
+        ft0 = kf * (a * i_ss - b * i_sc)
+    dfr = R * fr1 - fr0
+    dft = R * ft1 - ft0
+    dfx, dfy = rt_to_xy(dfr, dft, cp, sp)
+    return dfx, dfy, dft, pmax, cav
+
+
+@njit(cache=True, nogil=True)
 def feed_line_flow(R, L, c, mu, p_s, eps):
     """Axial Poiseuille flow (m³/s) out of both ends of a film fed at p_s along its mid-plane:
     ∮ h³ p_s / (6 μ L/2) R dθ with h = c (1 + ε cos θ), i.e. 2π R c³ p_s (1 + 1.5 ε²) / (3 μ L)."""
@@ -152,7 +220,16 @@ def short_film(ex, ey, vex, vey, w_in, w_out, D, L, c, mu, p_s, prm, ws, out):
     b = eps_dot
     amp = math.hypot(a, b)
     kf = mu * R * L**3 / (c * c)
-    if amp > 0.0:
+    fed = prm[S_EDGE_FEED] > 0.0 and p_s > 0.0
+    if fed:
+        fr, ft, pmax, phi_pk, cav = fed_land(eps, a, b, L, c, mu, p_s)
+        fr *= R
+        ft *= R
+        q_side = 2.0 * L * R * c * amp
+        # shear: the full film where the land stays full, the classical half film otherwise
+        j_total = TWO_PI / math.sqrt(1.0 - eps * eps)
+        j_shear = j_total * (1.0 - cav * (1.0 - prm[S_CAV_SHEAR]))
+    elif amp > 0.0:
         phi0 = math.atan2(b, a)
         i_sc, i_cc, i_ss, j_full = half_film_integrals(eps, phi0)
         fr = kf * (a * i_sc - b * i_cc)

@@ -19,7 +19,10 @@ from turbobearing.bearings.specs import (
     FeedHoles,
     FilmSpec,
     FloatingRingSpec,
+    OIL_RANGE_C,
+    PART_RANGE_C,
     LinearCoefficients,
+    SpeedTable,
     ThermalSpec,
 )
 from turbobearing.errors import ModelFileError, ParameterError
@@ -276,8 +279,19 @@ def _film(t: Table) -> FilmSpec:
     return f
 
 
-def _celsius(t: Table, key: str):
-    v = t.number(key, None, lo=-50.0, hi=400.0)
+def _temperature(t: Table, key: str, lo: float, hi: float):
+    """A temperature key: a number (°C), a table over speed ``{ speed_rpm = [...], C = [...] }`` or absent."""
+    if isinstance(t.data.get(key), dict):
+        tab = t.table(key)
+        speeds = tab.numbers("speed_rpm", lo=0.0)
+        values = tab.numbers("C", lo=lo, hi=hi)
+        tab.finish()
+        if len(speeds) != len(values) or not speeds:
+            raise t.error(key, f"needs speed_rpm and C of the same length >= 1 (got {len(speeds)} and {len(values)})")
+        if any(b <= a for a, b in zip(speeds, speeds[1:])):
+            raise t.error(f"{key}.speed_rpm", f"= {speeds} must be strictly increasing")
+        return SpeedTable(tuple(v * RPM for v in speeds), tuple(celsius_to_kelvin(v) for v in values))
+    v = t.number(key, None, lo=lo, hi=hi)
     return None if v is None else celsius_to_kelvin(v)
 
 
@@ -305,17 +319,25 @@ def _floating_ring(t: Table, name: str, node: int) -> FloatingRingSpec:
     th = t.table("thermal", required=False)
     thermal = ThermalSpec()
     if th is not None:
+        if th.has("conductance_W_per_K"):
+            raise th.error("conductance_W_per_K", "was replaced by the heat-path model: film_nusselt, "
+                           "ring_conductivity_W_per_mK, shaft_conductance_W_per_K, housing_conductance_W_per_K "
+                           "(docs/floating-ring.md)")
+        d = ThermalSpec()
         thermal = ThermalSpec(
-            shaft=_celsius(th, "shaft_C"),
-            housing=_celsius(th, "housing_C"),
-            inner_film=_celsius(th, "inner_film_C"),
-            outer_film=_celsius(th, "outer_film_C"),
+            shaft=_temperature(th, "shaft_C", *PART_RANGE_C),
+            housing=_temperature(th, "housing_C", *PART_RANGE_C),
+            inner_film=_temperature(th, "inner_film_C", *OIL_RANGE_C),
+            outer_film=_temperature(th, "outer_film_C", *OIL_RANGE_C),
             reference=celsius_to_kelvin(th.number("reference_C", 20.0, lo=-50.0, hi=100.0)),
-            expansion_shaft=th.number("expansion_shaft_per_K", 9.0e-6, lo=0.0, hi=1e-4),
-            expansion_ring=th.number("expansion_ring_per_K", 1.1e-5, lo=0.0, hi=1e-4),
-            expansion_housing=th.number("expansion_housing_per_K", 2.04e-5, lo=0.0, hi=1e-4),
-            conductance=th.nonnegative("conductance_W_per_K", 1.0),
-            time_constant=th.positive("time_constant_s", 0.2),
+            expansion_shaft=th.number("expansion_shaft_per_K", d.expansion_shaft, lo=0.0, hi=1e-4),
+            expansion_ring=th.number("expansion_ring_per_K", d.expansion_ring, lo=0.0, hi=1e-4),
+            expansion_housing=th.number("expansion_housing_per_K", d.expansion_housing, lo=0.0, hi=1e-4),
+            film_nusselt=th.nonnegative("film_nusselt", d.film_nusselt),
+            ring_conductivity=th.nonnegative("ring_conductivity_W_per_mK", d.ring_conductivity),
+            shaft_conductance=th.nonnegative("shaft_conductance_W_per_K", None),
+            housing_conductance=th.nonnegative("housing_conductance_W_per_K", None),
+            time_constant=th.positive("time_constant_s", d.time_constant),
         )
         th.finish()
     return FloatingRingSpec(
