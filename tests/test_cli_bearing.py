@@ -48,3 +48,19 @@ def test_bearing_command_errors():
     assert r.returncode == 2 and "--speed 0.0 must be > 0 rpm" in r.stderr
     r = cli("bearing", "tc-ball", "--speed", "30000")
     assert r.returncode == 2 and "no floating-ring bearings" in r.stderr
+
+
+def test_bearing_temperatures_against_seed_003_table_3():
+    """`bearing tc-ffrb` (heat-path balance, Table 3 shaft and housing, supply 90 °C) against seed 003 Table 3
+    where the heat paths reproduce it (docs/floating-ring.md has the whole table and why the inner films
+    differ): turbine outer films within ±5 K, the turbine inner-film rise 50 → 150 krpm within ±5 K of
+    +14 K, and the hot housing lifting the turbine outer film above the supply."""
+    from turbobearing.cli.bearing import operating_points  # what `bearing --json` prints, in process
+
+    model = load_model("tc-ffrb")
+    t = {rpm: operating_points(model, rpm)["turbine"] for rpm in (50000, 150000)}
+    assert t[50000]["temperature_outer_C"] == pytest.approx(105.0, abs=5.0)
+    assert t[150000]["temperature_outer_C"] == pytest.approx(108.0, abs=5.0)
+    assert t[150000]["temperature_inner_C"] - t[50000]["temperature_inner_C"] == pytest.approx(14.0, abs=5.0)
+    for rpm in (50000, 150000):
+        assert t[rpm]["heat_to_housing_W"] < 0 and t[rpm]["temperature_outer_C"] > 90.0 + 5.0

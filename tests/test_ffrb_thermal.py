@@ -125,3 +125,25 @@ def test_computed_oil_temperature_beyond_the_viscosity_law_is_flagged():
 
     out = b.outputs(state, kinematics((1e-6, 0, 0, 0), 250000 * RPM))
     assert out["oil_temperature_out_of_range"] == 1.0  # adiabatic inner film at 250 krpm: far above 200 °C
+
+
+def test_shallow_axial_grooves_lower_the_power_loss_with_table_3_temperatures():
+    """Seed 003 § 4 (Figs. 4g, 4h): with the Table 3 temperatures prescribed, the turbine bearing's power loss
+    falls as shallow axial grooves in the ring bore deepen from 0 to ~10 µm (4 grooves of 24°; the inner
+    film solved by the direct Reynolds film on a 61×11 grid)."""
+    import math
+
+    from turbobearing.bearings.specs import AxialGroove
+
+    m = load_model("tc-ffrb-table3")
+    spec = m.bearings[0]
+    for rpm in (130000, 150000):
+        loss = []
+        for depth in (0.0, 10e-6):
+            grooves = tuple(AxialGroove(2 * math.pi * k / 4, math.radians(24.0), depth) for k in range(4)) if depth else ()
+            inner = dataclasses.replace(spec.inner, model="reynolds", axial_grooves=grooves, grid=(61, 11))
+            b = FloatingRingBearing(dataclasses.replace(spec, inner=inner))
+            o = steady_state(b, (0.0, -2.085), rpm * RPM).outputs()
+            assert o["inner.temperature"] == pytest.approx(spec.thermal.at(rpm * RPM)[2], abs=1e-9)
+            loss.append(o["power_loss"])
+        assert loss[1] < 0.98 * loss[0], (rpm, loss)

@@ -54,20 +54,22 @@ def test_rosw_matches_scipy_radau_on_the_whirling_turbocharger(tc_limit_cycle):
 
 
 def test_constant_tone_of_the_turbocharger(tc_limit_cycle):
-    """Seed 000: oil whirl makes a sub-synchronous 'constant tone' between 200 and 1000 Hz; here the
-    inner-film whirl near half the sum of shaft and ring speed."""
+    """Seed 003 Fig. 3: two sub-synchronous whirls, the outer-film whirl (sub1) near half a ring's speed,
+    largest in the mass-produced bearings, and the inner-film whirl (sub2) near half the sum of shaft and
+    ring speed, seed 000's 'constant tone' between 200 and 1000 Hz."""
     s, r = tc_limit_cycle
     sel = r.time > 0.1
     t = r.time[sel]
-    peaks = spectrum_peaks(t, r["outputs/compressor_nose/x"][sel], r["outputs/compressor_nose/y"][sel])
+    peaks = spectrum_peaks(t, r["outputs/compressor_nose/x"][sel], r["outputs/compressor_nose/y"][sel], n_peaks=6)
     sub = [(f, a) for f, a in peaks if 0 < f < 0.95 * 1000.0]
     assert sub, peaks
+    rings = [r[f"bearings/{b}/ring.speed"][sel].mean() / (2 * math.pi) for b in ("turbine", "compressor")]
     f_sub, a_sub = max(sub, key=lambda p: p[1])
-    assert 200.0 < f_sub < 1000.0
-    w_ring = r["bearings/turbine/ring.speed"][sel].mean()
-    inner_whirl = 0.5 * (60000 * RPM + w_ring) / (2 * math.pi)
-    assert f_sub == pytest.approx(inner_whirl, rel=0.1)
+    assert min(abs(f_sub - 0.5 * w) / (0.5 * w) for w in rings) < 0.1, (f_sub, rings)  # sub1
     assert a_sub > 1e-6  # a whirl of micrometres, not numerical noise
+    inner = [0.5 * (1000.0 + w) for w in rings]
+    tone = [(f, a) for f, a in sub if 200.0 < f < 1000.0 and min(abs(f - w) / w for w in inner) < 0.1]
+    assert tone and max(a for _, a in tone) > 1e-6, (sub, inner)  # sub2
     assert r["bearings/turbine/inner.eps"][sel].max() < 0.95
 
 
@@ -145,9 +147,10 @@ def test_jeffcott_outer_film_whirl_at_half_the_ring_speed(jeffcott_runs):
     ring speed.  What identifies it: the ring's orbit at the whirl frequency is large (µm) while the
     inner film hardly deforms at that frequency (journal - ring < 5 % of the ring's motion); and the
     linearisation of the same equations at the steady operating point has an unstable in-phase mode
-    there (journal and ring moving together), at 0.85-1.0 of half the ring speed - the only unstable
-    mode at 90 krpm, where the inner-film whirl is stable.  The linear mode sits 6-7 % below 0.5 ω_R
-    (the rotor's mass pulls it down while the film is weak, near the centre); in the limit cycle the
+    there (journal and ring moving together), at 0.7-1.0 of half the ring speed - the only unstable
+    mode at 90 krpm, where the inner-film whirl is stable.  The linear mode sits below 0.5 ω_R (the
+    rotor's mass pulls it down while the film is weak, near the centre: 23 % below at 90 krpm with the
+    films at their heat-path temperatures, 6-7 % with the former side-flow balance); in the limit cycle the
     outer film runs at ε ≈ 0.3-0.55, its forces stiffen as (1 - ε²)⁻², and the whirl locks onto the
     mean velocity of the oil, half the ring speed: measured within 0.5 %, asserted within 3 % (the ring
     speed itself varies by ~1 % over the whirl)."""
@@ -179,7 +182,7 @@ def test_jeffcott_outer_film_whirl_at_half_the_ring_speed(jeffcott_runs):
             together = np.linalg.norm(vj - vr) < 0.3 * np.linalg.norm(vr)
             (in_phase if together and 0.5 < l.imag / (2 * math.pi) / half_ring0 < 1.5 else others).append(l)
         mode = max(in_phase, key=lambda l: l.real)
-        assert mode.real > 0 and 0.85 < mode.imag / (2 * math.pi) / half_ring0 < 1.0, (rpm, mode, half_ring0)
+        assert mode.real > 0 and 0.7 < mode.imag / (2 * math.pi) / half_ring0 < 1.0, (rpm, mode, half_ring0)
         if rpm == 90000:
             assert max(l.real for l in others) < 0, others
 
