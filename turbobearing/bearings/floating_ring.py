@@ -261,9 +261,10 @@ def _refuse_unrepresentable(film, model, where, feed_holes):
     fast = f"{where}.film = {model!r}"
     if film.axial_grooves:
         raise ParameterError(f"{fast} cannot represent axial grooves ({where}.axial_groove): use film = 'reynolds'")
-    if film.cavitation != "reynolds":
-        raise ParameterError(f"{fast} has the Reynolds (Gümbel) cavitation condition only; {where}.cavitation = "
-                             f"{film.cavitation!r} needs film = 'reynolds'")
+    allowed = ("reynolds", "none") if model == "short" else ("reynolds",)
+    if film.cavitation not in allowed:
+        raise ParameterError(f"{fast} has the cavitation conditions {', '.join(repr(a) for a in allowed)} only; "
+                             f"{where}.cavitation = {film.cavitation!r} needs film = 'reynolds'")
     if feed_holes is not None and feed_holes.axial_position != 0.0:
         raise ParameterError(f"{fast} feeds at the film mid-plane; feed_holes.axial_position_mm = "
                              f"{feed_holes.axial_position * 1e3:g} needs film = 'reynolds'")
@@ -282,7 +283,8 @@ def _pack_film(film, model, which, feed_holes, where=""):
     if model in ("short", "database"):
         _refuse_unrepresentable(film, model, where or which, feed_holes)
     if model == "short":
-        return pack_short(feed=False, edge_feed=film.circumferential_groove_width > 0, contact=contact), np.zeros(0)
+        return pack_short(feed=False, edge_feed=film.circumferential_groove_width > 0, contact=contact,
+                          full_film=film.cavitation == "none"), np.zeros(0)
     if model == "database":
         from turbobearing.film.database_combined import DEFAULT_LD, get_combined, pack_combined
 
@@ -356,6 +358,14 @@ class FloatingRingBearing(Bearing):
         t_i = fix_i if fix_i is not None else s.supply_temperature
         t_o = fix_o if fix_o is not None else s.supply_temperature
         return np.array([0.0, 0.0, 0.0, 0.0, self.petroff_speed_ratio(t_i, t_o, shaft_speed) * shaft_speed, t_i, t_o, 0.0])
+
+    def start_state(self, load, speed, housing=(0.0, 0.0)):
+        """The steady operating point under ``load`` at ``speed`` (``steady_state``); at rest the ring
+        centred, films at their start temperatures, journal at the housing centre."""
+        if speed > 0.0:
+            ss = steady_state(self, load, speed, housing)
+            return ss.state, ss.journal
+        return self.initial_state(0.0), (float(housing[0]), float(housing[1]))
 
     def operating_geometry(self, t_inner, t_outer, speed=0.0):
         """(D_i, c_i, D_o, c_o) in m at the given film temperatures (K) and shaft speed (rad/s; it picks

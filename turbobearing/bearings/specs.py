@@ -16,7 +16,7 @@ from turbobearing.lubricant import T_MAX_C, T_MIN_C, Oil
 from turbobearing.units import ZERO_CELSIUS
 
 FILM_MODELS = ("short", "database", "reynolds")
-CAVITATION_MODELS = ("reynolds", "jfo")
+CAVITATION_MODELS = ("reynolds", "jfo", "none")  # "none": full (2π) film, short-bearing model only
 
 
 @dataclass(frozen=True)
@@ -55,6 +55,9 @@ class FilmSpec:
             raise ParameterError(f"{where}.film = {self.model!r} is not one of {', '.join(FILM_MODELS)}")
         if self.cavitation not in CAVITATION_MODELS:
             raise ParameterError(f"{where}.cavitation = {self.cavitation!r} is not one of {', '.join(CAVITATION_MODELS)}")
+        if self.cavitation == "none" and self.model != "short":
+            raise ParameterError(f"{where}.cavitation = 'none' (full 2π film) is available with film = 'short' only, "
+                                 f"not {self.model!r}")
         if self.grid[0] < 8 or self.grid[1] < 3:
             raise ParameterError(f"{where}.grid = {list(self.grid)} needs at least 8 circumferential and 3 axial nodes")
         check_range(f"{where}.roughness_inner", self.roughness_inner, 0.0, scale=1e-6, unit=" µm")
