@@ -8,10 +8,10 @@ serially in this process (after one warm-up case) and on a local Dask cluster, s
 both wall times, the speed-up of the case phase (first submit to last result) and of the whole call
 (cluster start and worker imports included), and the load average before and after.
 
-``cost``: one tc-ffrb-grooved case at ``--speed`` simulated for ``--simulated`` s (after a warm-up)
+``cost``: one tc-ffrb-grooved case at ``--speed`` simulated for ``--simulated`` s and twice that (after a warm-up)
 with direct Reynolds inner films on 121 x 21 and 61 x 11 (outer films: the combined database), and
 one tc-ffrb case with the fast films (database, short; they do not model axial grooves); prints the wall time per simulated
-second and the projection of seed 003's whole Monte Carlo study (60 samples x 2 speeds, 0.05 s
+second (the difference of the two runs), the fixed cost per case and the projection of seed 003's whole Monte Carlo study (60 samples x 2 speeds, 0.05 s
 settling + 0.15 s steady record per case) on N workers.
 """
 
@@ -61,8 +61,7 @@ def efficiency(a):
 def _one(text, speed, simulated, film=None):
     from turbobearing.system.run import run_to_file
 
-    case = Case("bench", text, Operation(speed, simulated), film=film)
-    system = case.system()
+    system = Case("bench", text, Operation(speed, simulated), film=film).system()
     with tempfile.TemporaryDirectory() as d:
         t0 = time.perf_counter()
         _, stats = run_to_file(system, d, progress=False)
@@ -70,23 +69,31 @@ def _one(text, speed, simulated, film=None):
 
 
 def cost(a):
+    """Wall time of runs of T and 2T: the difference is the cost of T simulated seconds, the rest the
+    fixed cost of a case (steady operating point of the films, set-up)."""
     text, _ = read_model_text("tc-ffrb-grooved")
     plain, _ = read_model_text("tc-ffrb")
     variants = [("grooved, direct Reynolds inner 121x21, database outer", text, None),
                 ("grooved, direct Reynolds inner 61x11, database outer", text.replace("grid = [121, 21]", "grid = [61, 11]"), None),
                 ("tc-ffrb (no grooves), database films", plain, "database"),
                 ("tc-ffrb (no grooves), short films", plain, "short")]
+    if a.only:
+        variants = [v for v in variants if a.only in v[0]]
     case_s = 0.05 + 0.15
-    print(f"at {a.speed:.0f} rpm, {a.simulated} s simulated per run; before: {load()}")
-    print("| films | wall per simulated s | seed 003 case (0.2 s) | whole study, 120 cases, on N = 1 / 2 / 16 / 120 workers |")
-    print("|---|---|---|---|")
+    T = a.simulated
+    print(f"at {a.speed:.0f} rpm, runs of {T} s and {2 * T} s; before: {load()}")
+    print("| films | wall per simulated s | fixed per case | seed 003 case (0.2 s) | whole study, 120 cases, on N = 1 / 2 / 16 / 120 workers |")
+    print("|---|---|---|---|---|")
     for name, t, film in variants:
         _one(t, a.speed, 2e-4, film)  # warm-up: compiles or loads the kernels
-        wall, stats = _one(t, a.speed, a.simulated, film)
-        per = wall / a.simulated
-        proj = [120 * per * case_s / n / 3600 for n in (1, 2, 16)] + [per * case_s / 3600]
-        print(f"| {name} | {per:.0f} s ({stats['steps']} steps) | {per * case_s / 60:.1f} min | "
-              + " / ".join(f"{h:.2f} h" for h in proj) + " |")
+        w1, _ = _one(t, a.speed, T, film)
+        w2, stats = _one(t, a.speed, 2 * T, film)
+        per = max(w2 - w1, 0.0) / T
+        fixed = max(w1 - per * T, 0.0)
+        one = fixed + per * case_s
+        proj = [120 * one / n / 3600 for n in (1, 2, 16)] + [one / 3600]
+        print(f"| {name} | {per:.0f} s ({stats['steps'] / (2 * T):.0f} steps per simulated s) | {fixed:.1f} s | {one / 60:.1f} min | "
+              + " / ".join(f"{h:.2f} h" for h in proj) + " |", flush=True)
     print(f"after: {load()}")
 
 
@@ -98,6 +105,7 @@ def main():
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--simulated", type=float, default=0.004)
     ap.add_argument("--speed", type=float, default=130000.0)
+    ap.add_argument("--only", default=None, help="run the variants whose name contains this")
     a = ap.parse_args()
     efficiency(a) if a.part == "efficiency" else cost(a)
 
