@@ -34,6 +34,8 @@ class Contour:
                 ax.figure.colorbar(cs, ax=ax, label=self.z_name)
             except (ValueError, RuntimeError):  # collinear samples: no triangulation, the points stay
                 pass
+        if not ok.any():
+            ax.text(0.5, 0.5, "no values", ha="center", va="center", transform=ax.transAxes)
         ax.plot(self.x[ok], self.y[ok], "k.", ms=3)
         if self.failed_x.size:
             ax.plot(self.failed_x, self.failed_y, "rx", ms=6, label="failed")

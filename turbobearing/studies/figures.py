@@ -11,8 +11,8 @@ import numpy as np
 from turbobearing.studies.case import CASES
 
 FIGURES = "figures"
-# the outputs seed 003 correlates with the groove geometry (Figs. 5-8), per bearing
-CORRELATED = ("journal_sub2_um", "journal_sub2_hz", "max_eps_inner", "max_eps_outer", "power_loss_W", "ring_speed_ratio")
+# the outputs seed 003 correlates with the groove geometry (Figs. 5-8), per bearing (sub2_um: at the main point)
+CORRELATED = ("sub2_um", "journal_sub2_um", "journal_sub2_hz", "max_eps_inner", "max_eps_outer", "power_loss_W", "ring_speed_ratio")
 CONTOURED = ("journal_sub2_um", "max_eps_inner", "max_eps_outer", "power_loss_W")
 
 
