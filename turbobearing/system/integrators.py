@@ -25,7 +25,10 @@ Signature (all integrators)::
 They advance y in place until t_end or until the record buffer (rec_t, rec) is full; ``t_rec[0]`` holds
 the next sampling time and is updated. The returned h is the controller's proposal for the next call (a
 last step cut short to land on t_end does not shrink it). ``stats`` accumulates (STAT_* indices). ``status``: 0 reached
-t_end, 1 buffer full, 2 step size underflow (h < 1e-14 s), 3 non-finite state.
+t_end, 1 buffer full, 2 step size underflow (h < 1e-14 s), 3 non-finite state, 4 work limit: ``stats[STAT_BUDGET]``
+is the number of internal steps (accepted or rejected) the calls may still take, counted down (``new_stats``:
+unlimited); at 0 the integrator stops where it is (the co-simulation components bound a communication step's
+cost with it).
 """
 
 from __future__ import annotations
@@ -39,9 +42,9 @@ from turbobearing.system.jacobian import jacobian, time_derivative
 from turbobearing.system.linalg import w_factor, w_solve
 from turbobearing.system.rhs import S_SCAL, SC_N, rhs, sample
 
-STAT_STEPS, STAT_REJECTED, STAT_NFEV, STAT_NJAC, STAT_NLU, STAT_HMIN, STAT_HMAX, STAT_HSUM = range(8)
-N_STAT = 8
-STATUS_DONE, STATUS_FULL, STATUS_UNDERFLOW, STATUS_NONFINITE = 0, 1, 2, 3
+STAT_STEPS, STAT_REJECTED, STAT_NFEV, STAT_NJAC, STAT_NLU, STAT_HMIN, STAT_HMAX, STAT_HSUM, STAT_BUDGET = range(9)
+N_STAT = 9
+STATUS_DONE, STATUS_FULL, STATUS_UNDERFLOW, STATUS_NONFINITE, STATUS_BUDGET = 0, 1, 2, 3, 4
 H_MIN = 1e-14
 # A stale Jacobian costs more than it saves here: the films' stiffness and squeeze damping on the journals
 # and rings turn with the whirl, and a W-method's error estimate grows with the Jacobian's error. On the
@@ -53,6 +56,7 @@ JAC_AGE = 3
 def new_stats():
     st = np.zeros(N_STAT)
     st[STAT_HMIN] = np.inf
+    st[STAT_BUDGET] = np.inf
     return st
 
 
@@ -155,6 +159,9 @@ def dopri5(y, t, t_end, h, S, atol, rtol, hmax, rec_dt, t_rec, rec_t, rec, bout,
             return t_end, h_prop, n_rec, STATUS_DONE
         if stop == STATUS_UNDERFLOW:
             return t, h, n_rec, STATUS_UNDERFLOW
+        if stats[STAT_BUDGET] <= 0.0:
+            return t, h_prop, n_rec, STATUS_BUDGET
+        stats[STAT_BUDGET] -= 1.0
         accepted = False
         for s in range(1, 7):
             for i in range(n):
@@ -207,6 +214,9 @@ def rk4(y, t, t_end, h, S, atol, rtol, hmax, rec_dt, t_rec, rec_t, rec, bout, st
     while t < t_end - 1e-12 * h:
         if n_rec >= rec_t.size:
             return t, h, n_rec, STATUS_FULL
+        if stats[STAT_BUDGET] <= 0.0:
+            return t, h, n_rec, STATUS_BUDGET
+        stats[STAT_BUDGET] -= 1.0
         hs = min(h, t_end - t)
         for i in range(n):
             ys[i] = y[i] + 0.5 * hs * k1[i]
@@ -347,6 +357,11 @@ def rosw_work(y, t, t_end, h, S, atol, rtol, hmax, rec_dt, t_rec, rec_t, rec, bo
         if stop == STATUS_UNDERFLOW:
             status = STATUS_UNDERFLOW
             break
+        if stats[STAT_BUDGET] <= 0.0:
+            status = STATUS_BUDGET
+            h = h_prop
+            break
+        stats[STAT_BUDGET] -= 1.0
         accepted = False
         if jac_age >= JAC_AGE:
             jacobian(t, y, f0, S, atol, rtol, bout, jac)
