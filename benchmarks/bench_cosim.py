@@ -93,9 +93,9 @@ def main(argv=None):
     model = load_model("tc-ffrb")
     fmus = a.fmus
     if fmus is None:
-        import build_fmu
+        from turbobearing.fmu.build import build_all
         fmus = tempfile.mkdtemp(prefix="tbfmu_bench_")
-        build_fmu.build_all(fmus, check=False)
+        build_all(fmus, check=False)
     methods = [m for m in a.methods.split(",") if m]
     if methods:
         step_accuracy(model, fmus, a.speed, a.duration, methods, [float(h) for h in a.steps.split(",")])

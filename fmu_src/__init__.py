@@ -1,1 +1,1 @@
-"""pythonfmu slave classes of the turbobearing FMUs (built by ``build_fmu.py``); see README.md here."""
+"""pythonfmu slave classes of the turbobearing FMUs (built by ``turbobearing fmu build``); see README.md here."""

@@ -7,7 +7,12 @@ component's variables with pythonfmu and forwards the FMI calls:
 * ``get_real``/``set_real`` (and Integer) go straight to the component's value array (pythonfmu's
   default does an isinstance check and a getter call per value reference); they must return lists;
 * ``to_xml`` adds what pythonfmu 0.7 does not write: units (UnitDefinitions with SI base units, factors
-  and offsets), output dependencies (direct feedthrough) in ModelStructure;
+  and offsets); min/max of every parameter the component or the model-file loader range-checks (the
+  ranges the loader checked while parsing the embedded model: one source of truth) and nominal values of
+  the µm-scale lengths; output dependencies (direct feedthrough, as the component declares them and
+  tests/test_fmu_metadata.py measures them) and InitialUnknowns. Outputs are ``initial="calculated"``:
+  the FMU computes them (in initialisation mode from the parameters, or from the inputs), it has no
+  start values to offer;
 * the FMU state is the component's state (deep copies; JSON for serialisation): exact rollback;
 * errors: every callback pythonfmu calls is wrapped by ``fmi_callback`` (the Reference FMUs'
   BEGIN_FUNCTION/END_FUNCTION): nothing raises out of it. In pythonfmu 0.7 an exception returns fmi2Fatal
@@ -168,10 +173,14 @@ class TbSlave(Fmi2Slave):
             elif var.causality == "input":
                 kw = dict(causality=Fmi2Causality.input, variability=Fmi2Variability.continuous)
             else:
-                kw = dict(causality=Fmi2Causality.output, variability=Fmi2Variability.continuous, initial=Fmi2Initial.exact)
+                kw = dict(causality=Fmi2Causality.output, variability=Fmi2Variability.continuous,
+                          initial=Fmi2Initial.calculated)
             cls = Integer if var.type == "Integer" else Real
             conv = int if var.type == "Integer" else float
-            sv = cls(var.name, description=var.description or None,
+            desc = var.description
+            if var.causality == "parameter" and not (var.lo_inclusive and var.hi_inclusive):
+                desc = f"{desc} ({var.range_text()})"  # FMI min/max are inclusive
+            sv = cls(var.name, description=desc or None,
                      getter=lambda i=i, conv=conv: conv(c.v[i]), setter=lambda x, i=i: c.set((i,), (x,)), **kw)
             self.register_variable(sv, nested=False)
             assert sv.value_reference == i
@@ -237,15 +246,29 @@ class TbSlave(Fmi2Slave):
             SubElement(ue, "BaseUnit", attrs)
         root.insert(list(root).index(root.find("CoSimulation")) + 1, ud)
         for sv, var in zip(root.find("ModelVariables"), c.vars):
+            el = sv.find(var.type)
             if var.unit and var.type == "Real":
-                sv.find("Real").set("unit", var.unit)
+                el.set("unit", var.unit)
+            conv = int if var.type == "Integer" else repr
+            if var.lo is not None:
+                el.set("min", str(conv(var.lo)))
+            if var.hi is not None:
+                el.set("max", str(conv(var.hi)))
+            if var.nominal is not None and var.type == "Real":
+                el.set("nominal", repr(var.nominal))
         index = {v.name: i + 1 for i, v in enumerate(c.vars)}  # FMI indices are 1-based
-        outputs = root.find("ModelStructure/Outputs")
+        structure = root.find("ModelStructure")
+        outputs = structure.find("Outputs")
         if outputs is not None:
             for unk in outputs:
                 var = c.vars[int(unk.get("index")) - 1]
                 unk.set("dependencies", " ".join(str(index[d]) for d in var.depends_on))
                 unk.set("dependenciesKind", " ".join("dependent" for _ in var.depends_on))
+            # every output is calculated: listed as an initial unknown (no dependencies given: it may depend
+            # on every parameter and input)
+            initial = SubElement(structure, "InitialUnknowns")
+            for unk in outputs:
+                SubElement(initial, "Unknown", {"index": unk.get("index")})
         return root
 
     # ---------------------------------------------------------------- lifecycle

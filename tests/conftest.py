@@ -7,7 +7,6 @@ turbobearing cache (``TURBOBEARING_CACHE`` or ``~/.cache/turbobearing``), so a s
 
 from __future__ import annotations
 
-import sys
 import tempfile
 from pathlib import Path
 
@@ -17,12 +16,11 @@ REPO = Path(__file__).resolve().parents[1]
 
 
 def _built_fmus() -> Path:
-    sys.path.insert(0, str(REPO))
-    import build_fmu
+    from turbobearing.fmu import build
 
-    dest = Path(tempfile.gettempdir()) / f"turbobearing-test-fmus-{build_fmu.code_tag()}"
-    if not all((dest / f"{n}.fmu").is_file() for n in build_fmu.FMUS):
-        build_fmu.build_all(dest, check=False)
+    dest = Path(tempfile.gettempdir()) / f"turbobearing-test-fmus-{build.code_tag()}"
+    if not all((dest / f"{n}.fmu").is_file() for n in ("FloatingRingBearing", "BeamRotor", "TurbochargerSystem")):
+        build.build_all(dest, check=False)
     return dest
 
 
@@ -94,3 +92,19 @@ class Fmi2Instance:
 def fmi2_instance():
     """The Fmi2Instance class (a factory: ``fmi2_instance(path, name)``)."""
     return Fmi2Instance
+
+
+@pytest.fixture(scope="session")
+def console_script() -> Path:
+    """The installed ``turbobearing`` command (what ``pip install .`` puts beside the interpreter), to be
+    run from outside the checkout: the tests of the README's commands use it, not ``python -m``."""
+    import shutil
+    import sys
+
+    exe = Path(sys.executable).parent / "turbobearing"
+    if not exe.is_file():
+        found = shutil.which("turbobearing")
+        if found is None:
+            pytest.skip("turbobearing is not installed (pip install .)")
+        exe = Path(found)
+    return exe

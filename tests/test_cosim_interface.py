@@ -119,7 +119,7 @@ def test_interface_coupling_through_fmi_equals_in_process_and_rolls_back_exactly
     assert not np.allclose(r1[1][0], r1[1][-1])
 
 
-def test_cosim_command_runs_the_decomposed_system_with_the_interface_coupling(tmp_path, model, setup):
+def test_cosim_command_runs_the_decomposed_system_with_the_interface_coupling(tmp_path, model, setup, console_script):
     import subprocess
 
     from turbobearing.cosim.system import System
@@ -127,9 +127,10 @@ def test_cosim_command_runs_the_decomposed_system_with_the_interface_coupling(tm
 
     fmus, ref = setup
     out = tmp_path / "co"
-    r = subprocess.run([sys.executable, "-m", "turbobearing", "cosim", "tc-ffrb", "--fmus", str(fmus), "--inprocess",
+    # the installed command, from outside the checkout (the README's quick start)
+    r = subprocess.run([str(console_script), "cosim", "tc-ffrb", "--fmus", str(fmus), "--inprocess",
                         "--duration", "0.004", "--from", str(RPM), "--to", str(RPM), "--out", str(out)],
-                       capture_output=True, text=True, timeout=600)
+                       capture_output=True, text=True, timeout=600, cwd=tmp_path)
     assert r.returncode == 0, r.stderr
     assert "coupling interface, step 5e-06 s" in r.stdout  # the defaults
     assert System.from_ssd(out / "cosim.ssd").method == "interface"

@@ -50,7 +50,7 @@ def test_fmus_validate_and_describe_themselves(fmus):
             assert any(n.startswith("resources/tbv_") for n in names)
             assert z.read("resources/slavemodule.txt").decode().startswith(f"tb_{name.lower()}_")
         v = {x.name: x for x in md.modelVariables}
-        assert all(x.initial == "exact" for x in md.modelVariables if x.causality == "output")
+        assert all(x.initial == "calculated" for x in md.modelVariables if x.causality == "output")
         deps = {u.variable.name: [d.name for d in u.dependencies] for u in md.outputs}
         if name == "FloatingRingBearing":
             assert v["inner.clearance_um"].unit == "um" and float(v["inner.clearance_um"].start) == 15.0
@@ -158,9 +158,7 @@ def test_fmu_state_rollback_and_serialisation_are_exact(fmus):
 
 @pytest.mark.parametrize("name", ["FloatingRingBearing", "BeamRotor"])
 def test_fmu_readme_lists_the_variables_as_built(name):
-    # the table is generated (python build_fmu.py --variables NAME); a variable added without it fails here
-    import sys
-    sys.path.insert(0, str(REPO))
-    import build_fmu
-    readme = (REPO / "fmu_src" / "README.md").read_text(encoding="utf-8")
-    assert build_fmu.variable_table(name) in readme
+    # the table is generated (turbobearing fmu build --variables NAME); a variable added without it fails here
+    from turbobearing.fmu.build import variable_table
+    readme = (REPO / "docs" / "fmus.md").read_text(encoding="utf-8")
+    assert variable_table(name) in readme

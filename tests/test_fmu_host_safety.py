@@ -19,7 +19,6 @@ import subprocess
 import zipfile
 from pathlib import Path
 
-import numpy as np
 import pytest
 
 OK, DISCARD, ERROR = 0, 2, 3
@@ -121,11 +120,22 @@ def test_bearing_without_a_steady_start_is_refused_not_fatal(bearing):
     _recovers(b, s1, ref)
 
 
+def test_a_step_that_would_take_too_long_is_refused_with_the_reason(bearing):
+    """Bounded step cost: a journal at 1 km/s needs an absurdly fine integration; the step stops at the
+    work limit (solver.max_steps, default 500 internal steps) and is refused, naming it."""
+    b, s0, s1, ref = bearing
+    b.f.setFMUstate(s1)
+    b.set({**GOOD, "journal.vx": 1000.0})
+    assert b.step(H, H) == DISCARD
+    assert "needed more than 500 internal steps" in b.last() and "solver.max_steps = 500" in b.last()
+    _recovers(b, s1, ref)
+
+
 def test_failed_initialisation_is_an_error_and_reset_recovers(fmus, fmi2_instance):
     b = fmi2_instance(fmus / "FloatingRingBearing.fmu", "compressor")
     try:
         assert b.init({"inner.clearance_um": -5.0}) == ERROR
-        assert "inner.clearance_um = -5 is outside the allowed range" in b.last()
+        assert "parameter inner.clearance_um = -5 um is outside the allowed range > 0" in b.last()
         b.set(GOOD)
         assert b.step(0.0, H) == ERROR and "not initialised: exitInitializationMode failed" in b.last()
         assert b.dll.fmi2Reset(b.c) == OK

@@ -12,7 +12,7 @@ import sys
 from turbobearing.errors import TurbobearingError
 
 # Sub-command modules under turbobearing.cli (a module may register several commands), in --help order.
-COMMANDS = ["modes", "journal", "database", "bearing", "simulate", "report", "cosim"]
+COMMANDS = ["modes", "journal", "database", "bearing", "simulate", "report", "cosim", "fmu"]
 
 
 def build_parser() -> argparse.ArgumentParser:

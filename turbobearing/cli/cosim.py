@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import subprocess
 import sys
 import zipfile
 from pathlib import Path
@@ -11,9 +10,6 @@ from pathlib import Path
 from turbobearing.cli.common import add_model_argument
 from turbobearing.cosim.system import METHODS
 from turbobearing.errors import ParameterError, check_range
-
-FMUS = ("BeamRotor.fmu", "FloatingRingBearing.fmu", "TurbochargerSystem.fmu")
-
 
 def register(subparsers) -> None:
     p = subparsers.add_parser(
@@ -45,24 +41,24 @@ def register(subparsers) -> None:
 
 
 def _build(model_arg: str, dest: Path) -> None:
-    script = Path(__file__).resolve().parents[2] / "build_fmu.py"
-    if not script.is_file():
-        raise ParameterError("building FMUs needs build_fmu.py of a source checkout; build them there "
-                             "(python build_fmu.py --model MODEL --out DIR) and pass --fmus DIR")
-    r = subprocess.run([sys.executable, str(script), "--model", model_arg, "--out", str(dest)], capture_output=True, text=True)
-    if r.returncode != 0:
-        raise ParameterError(f"building the FMUs failed:\n{r.stdout}{r.stderr}")
+    from turbobearing.fmu.build import build_all
+
+    print(f"building the FMUs of {model_arg} into {dest} ...", file=sys.stderr)
+    build_all(dest, model_arg)
 
 
 def _check_fmus(fmu_dir: Path, model) -> None:
-    for name in FMUS:
+    from turbobearing.cosim.model_system import fmu_files
+
+    for name in fmu_files(model):
         f = fmu_dir / name
         if not f.is_file():
-            raise ParameterError(f"--fmus {fmu_dir}: {name} is missing (build it: python build_fmu.py --out {fmu_dir})")
-    with zipfile.ZipFile(fmu_dir / "BeamRotor.fmu") as z:
-        if z.read("resources/model.toml").decode("utf-8") != model.source:
-            raise ParameterError(f"--fmus {fmu_dir}: the FMUs embed another model file than {model.origin!r}; "
-                                 f"build them for it (python build_fmu.py --model {model.origin} --out DIR)")
+            raise ParameterError(f"--fmus {fmu_dir}: {name} is missing (build it: turbobearing fmu build "
+                                 f"--model {model.origin} --out {fmu_dir})")
+        with zipfile.ZipFile(f) as z:
+            if z.read("resources/model.toml").decode("utf-8") != model.source:
+                raise ParameterError(f"--fmus {fmu_dir}: {name} embeds another model file than {model.origin!r}; "
+                                     f"build them for it (turbobearing fmu build --model {model.origin} --out DIR)")
 
 
 def run(args) -> int:

@@ -29,7 +29,7 @@ import numpy as np
 from turbobearing.bearings.factory import build_bearing
 from turbobearing.bearings.interface import KIN_NAMES, N_KIN
 from turbobearing.bearings.linearisation import journal_coefficients
-from turbobearing.cosim.stepping import advance
+from turbobearing.cosim.stepping import advance, max_steps_var
 from turbobearing.cosim.component import Component, CosimInputError, Var, fmi_unit
 from turbobearing.cosim import interface_model as IM
 from turbobearing.cosim import modelparams as mp
@@ -51,18 +51,47 @@ _KIN_DESC = ("journal displacement x", "journal displacement y", "journal veloci
 _KIN_REQUIRED = (True, True, True, True, True, False, False, False, False)
 
 _FORCE_DESC = {
-    "force.x": "force on the journal, x", "force.y": "force on the journal, y",
-    "moment.x": "moment on the journal about x", "moment.y": "moment on the journal about y",
-    "friction_torque": "friction torque on the journal (about +z)",
-    "housing_force.x": "force on the housing, x", "housing_force.y": "force on the housing, y",
-    "housing_torque": "friction torque on the housing (about +z)",
+    "force.x": "force of the bearing on the journal, x", "force.y": "force of the bearing on the journal, y",
+    "moment.x": "moment of the bearing on the journal about x (film tilt)",
+    "moment.y": "moment of the bearing on the journal about y (film tilt)",
+    "friction_torque": "friction torque of the bearing on the journal (about +z)",
+    "housing_force.x": "force of the bearing on the housing, x", "housing_force.y": "force of the bearing on the housing, y",
+    "housing_torque": "friction torque of the bearing on the housing (about +z)",
 }
+# diagnostics: what a name's last part means, and whose it is (a bearing kind's outputs are named so)
+_DIAG_DESC = {
+    "speed": "spin speed", "speed_ratio": "spin speed / shaft speed", "x": "displacement x in the housing",
+    "y": "displacement y in the housing", "eps": "eccentricity ratio (1: surfaces touch)",
+    "h_min": "minimum film thickness", "h_min_sigma": "minimum film thickness / combined surface roughness",
+    "p_max": "peak film pressure (gauge)", "temperature": "effective film temperature",
+    "viscosity": "effective film viscosity", "power_loss": "friction power loss", "side_flow": "oil side flow out of the film",
+    "oil_flow": "oil flow through the bearing", "clearance": "radial clearance at the operating temperatures",
+    "supply_pressure": "oil pressure at the film's feed", "cavitated_fraction": "cavitated fraction of the film area",
+    "contact": "1 while the surfaces are in asperity contact, else 0",
+    "feed_starved": "1 while the supply cannot feed the films' side flow, else 0",
+}
+_OWNER = {"inner": "inner film (journal-ring)", "outer": "outer film (ring-housing)", "ring": "floating ring",
+          "damper": "squeeze film damper"}
+
+
+def output_description(name: str) -> str:
+    """Description of a bearing output from its name (``inner.h_min``: "inner film (journal-ring):
+    minimum film thickness")."""
+    if name in _FORCE_DESC:
+        return _FORCE_DESC[name]
+    owner, _, what = name.rpartition(".")
+    text = _DIAG_DESC.get(what, what.replace("_", " "))
+    if not owner:
+        return f"bearing total: {text}" if what in ("power_loss",) else f"bearing: {text}"
+    return f"{_OWNER.get(owner, owner)}: {text}"
 
 
 class BearingComponent(Component):
-    """Shared adapter of every bearing kind (subclasses: ``kind``, ``_initial_state``, ``_geometry_check``)."""
+    """Shared adapter of every bearing kind (subclasses: ``kind``, ``fmu_name``, ``_initial_state``,
+    ``_geometry_check``; the kind's FMU class in ``fmu_src/<kind>.py`` names the component)."""
 
     kind = ""  # model-file bearing kind this component adapts
+    fmu_name = ""  # its FMU's class (and file) name
     state_attributes = ("y", "h_int", "kin_eval", "state_ready", "start_kin", "work", "h_if", "work_if", "mean")
     restore_attributes = ("y", "h_int", "h_if", "kin_eval", "mean", "state_ready", "start_kin")
 
@@ -73,13 +102,14 @@ class BearingComponent(Component):
         self.bearing_index = mp.bearing_index(data, bearing_name, self.kind)
         if data["bearing"][self.bearing_index].get("kind") != self.kind:
             raise TurbobearingError(f"bearing {bearing_name!r} is not of kind {self.kind!r}")
-        self.model_params = mp.bearing_parameters(data, self.bearing_index)
+        self.model_params = mp.with_ranges(mp.bearing_parameters(data, self.bearing_index), model_source)
         model = parse_model(model_source, "<embedded model>")
         spec = model.bearings[self.bearing_index]
         proto = build_bearing(spec, model.gravity)  # names and units of outputs and states only
         for p in self.model_params:
-            self.add(Var(p.name, "parameter", p.unit, p.description, p.start))
+            self.add(Var.parameter(p))
         self._declare_extra_parameters(model)
+        self.add(max_steps_var())
         self.add(Var("solver.rtol", "parameter", "1", "relative tolerance of the bearing's internal integration",
                      1e-4, lo=1e-10, hi=1e-1))
         self.kin_vrs = np.array([self.add(Var(n, "input", u, d, 0.0, required=r))
@@ -89,14 +119,14 @@ class BearingComponent(Component):
         self.g_out = self.new_group()
         self.g_coef = self.new_group()
         self.g_mean = self.new_group()
+        # before the first step force_mean is the force at the inputs: it depends on them
         self.mean_vrs = np.array([self.add(Var(f"force_mean.{q}", "output", "N",
                                                f"mean force on the journal over the last step (impulse / step) with the "
                                                f"interface signals connected, {q}; otherwise (and before the first step) "
-                                               "the force at the inputs", 0.0, group=self.g_mean))
+                                               "the force at the inputs", 0.0, depends_on=KIN_NAMES, group=self.g_mean))
                                   for q in "xy"])
         self.out_vrs = np.array([
-            self.add(Var(n, "output", fmi_unit(u), _FORCE_DESC.get(n, n.replace("_", " ")), 0.0,
-                         depends_on=KIN_NAMES, group=self.g_out))
+            self.add(Var(n, "output", fmi_unit(u), output_description(n), 0.0, depends_on=KIN_NAMES, group=self.g_out))
             for n, u in zip(proto.out_names, proto.out_units)])
         self.coef_vrs = np.array([
             self.add(Var(n, "output", u, f"linearised journal {n.split('.')[0]} {n.split('.')[1]} (K = -dF/dr, C = -dF/dv)",
@@ -129,6 +159,7 @@ class BearingComponent(Component):
         self.ws = self.S[R.S_WS]
         self.params = self.S[R.S_P]
         self.rtol = float(self.v[self.index["solver.rtol"]])
+        self.max_steps = float(self.v[self.index["solver.max_steps"]])
         self.atol = self.rtol * np.concatenate([[1.0, 1.0], state_scales(b)])
         self.bout = np.zeros(b.n_out)
         self.dstate = np.zeros(b.n_states)
@@ -211,7 +242,7 @@ class BearingComponent(Component):
         y = self.y
         y[1] = kin[4]
         self.h_int = advance(y, t, h, self.h_int, self.S, self.atol, self.rtol, self.bout, self.stats, self.work,
-                             "bearing", "; the ring may be in hard contact")
+                             "bearing", "; the ring may be in hard contact", self.max_steps)
         self.mean[:] = np.nan  # no mean force without the journal model: force_mean is the force
         # kinematics at the end of the step, as the step assumed them (the host may set new ones)
         self._end_kinematics(kin, h, kin[0] + kin[2] * h, kin[1] + kin[3] * h, kin[2], kin[3])
@@ -228,7 +259,7 @@ class BearingComponent(Component):
         jm = self.jm
         jm.start_step(t, kin, signals, self.y[2:])
         self.h_if = advance(jm.y, t, h, self.h_if, jm.S, self.atol_if, self.rtol, jm.bout, self.stats, self.work_if,
-                            "bearing", "; the ring may be in hard contact")
+                            "bearing", "; the ring may be in hard contact", self.max_steps)
         self.y[2:] = jm.y[jm.s0:]
         self.y[1] = kin[4]
         self.mean[:] = jm.mean_force(h)
@@ -260,6 +291,7 @@ class FloatingRingComponent(BearingComponent):
     """Full-floating ring bearing (``kind = "floating_ring"``)."""
 
     kind = "floating_ring"
+    fmu_name = "FloatingRingBearing"
 
     def _declare_extra_parameters(self, model) -> None:
         self.add(Var("init.steady", "parameter", "1",
@@ -306,4 +338,5 @@ def _static_load(model, index) -> tuple[float, float]:
         return (0.0, 0.0)
 
 
-BEARING_COMPONENTS = {"floating_ring": FloatingRingComponent}
+#: bearing kind -> component: the one table the FMU names, the builder's list and the master's come from
+BEARING_COMPONENTS = {c.kind: c for c in (FloatingRingComponent,)}

@@ -32,7 +32,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from turbobearing.errors import ParameterError, TurbobearingError
+from turbobearing.errors import ParameterError, TurbobearingError, interval
 
 
 class CosimInputError(TurbobearingError):
@@ -67,8 +67,24 @@ class Var:
     depends_on: tuple[str, ...] = ()  # outputs: inputs with direct feedthrough
     required: bool = False  # inputs: the host must set it (connect it) before the first step
     group: int = -1  # outputs: lazily refreshed group
-    lo: float | None = None  # parameters: allowed range (checked at initialisation)
+    lo: float | None = None  # parameters: allowed range (checked at initialisation; FMI min/max)
     hi: float | None = None
+    lo_inclusive: bool = True
+    hi_inclusive: bool = True
+    nominal: float | None = None  # FMI nominal (default: NOMINAL_LENGTH for lengths in m)
+
+    @classmethod
+    def parameter(cls, p, name: str | None = None, description: str | None = None) -> "Var":
+        """The variable of a model-file parameter (``modelparams.ModelParameter``), with its checked range."""
+        return cls(name or p.name, "parameter", p.unit, description or p.description, p.start, lo=p.lo, hi=p.hi,
+                   lo_inclusive=p.lo_inclusive, hi_inclusive=p.hi_inclusive)
+
+    def range_text(self) -> str:
+        return interval(self.lo, self.hi, self.lo_inclusive, self.hi_inclusive)
+
+
+#: journal, ring, housing and output-point displacements are µm-scale: FMI nominal of variables in m
+NOMINAL_LENGTH = 1e-5
 
 
 class Component:
@@ -115,6 +131,9 @@ class Component:
 
     def finish_declaration(self) -> None:
         """Allocate the value array once all variables are declared."""
+        for x in self.vars:
+            if x.nominal is None and x.unit == "m" and x.causality != "parameter":
+                x.nominal = NOMINAL_LENGTH
         self.v = np.array(self._starts, dtype=np.float64)
         self.was_set = np.zeros(len(self.vars), dtype=bool)
         self._access_cache = {}
@@ -226,10 +245,10 @@ class Component:
                 raise ParameterError(f"parameter {x.name} = {val} must be finite")
             if x.type == "Integer" and val != round(val):
                 raise ParameterError(f"parameter {x.name} = {val} must be an integer")
-            if (x.lo is not None and val < x.lo) or (x.hi is not None and val > x.hi):
-                lo = "-inf" if x.lo is None else f"{x.lo:g}"
-                hi = "inf" if x.hi is None else f"{x.hi:g}"
-                raise ParameterError(f"parameter {x.name} = {val:g} {x.unit} is outside the allowed range [{lo}, {hi}]")
+            low = x.lo is not None and (val < x.lo if x.lo_inclusive else val <= x.lo)
+            high = x.hi is not None and (val > x.hi if x.hi_inclusive else val >= x.hi)
+            if low or high:
+                raise ParameterError(f"parameter {x.name} = {val:g} {x.unit} is outside the allowed range {x.range_text()}")
 
     def enter_init(self) -> None:
         self.in_init = True

@@ -26,7 +26,10 @@ Feedthrough order needs no loop of feedthrough components. A component whose FMU
 dependencies (FMI's "may depend on every input", the default of pythonfmu and other generators) can close
 such a loop without feeding through; the loop is then cut before it, so its outputs are passed on
 before its inputs are set at a communication point, as in Jacobi. A loop of components that declare
-feedthrough is an algebraic loop and an error.
+feedthrough is an algebraic loop and an error, except through the interface signals: the rotor's
+``interface.*`` outputs depend on the forces it holds, and the interface coupling defines them as read
+before the step's new forces are set (the journal model of the step just ended), so a link into
+``interface.*`` inputs never orders components.
 
 ``coefficients=True`` keeps the coefficient connections for jacobi and gauss-seidel too (a third-party
 host running our .ssd, e.g. libcosim, a Jacobi master, uses every connection).
@@ -67,7 +70,8 @@ class _Link:
         self.buf = np.zeros(len(pairs))
         self.read = src.reader([src.vr(a) for a, _ in pairs], self.buf)
         self.write = dst.writer([dst.vr(b) for _, b in pairs], self.buf)
-        self.from_feedthrough = any(a in src.feedthrough for a, _ in pairs)
+        self.interface = any(b.startswith("interface.") for _, b in pairs)
+        self.from_feedthrough = any(a in src.feedthrough for a, b in pairs if not b.startswith("interface."))
 
 
 class Master:
@@ -109,15 +113,16 @@ class Master:
         self.links = [_Link(self.slaves[a], self.slaves[b], p) for (a, b), p in pairs.items()]
         self.links_into = {n: [l for l in self.links if l.dst.name == n] for n in self.slaves}
         names = list(self.slaves)
-        no_ft = [n for n in names if not self.slaves[n].feedthrough]
-        ft = [n for n in names if n not in no_ft]
+        # a component feeds through in this system if an output it passes on depends on its inputs
+        ft = [n for n in names if any(l.from_feedthrough for l in self.links if l.src.name == n)]
+        no_ft = [n for n in names if n not in ft]
         self.order = list(order or system.order or (ft + no_ft if self.method == "interface" else no_ft + ft))
         self._resolve_links = self._feedthrough_order()
 
     def _feedthrough_order(self):
         """Links ordered so that a feedthrough component's outputs are read after its inputs were set."""
         links = [l for l in self.links if not l.from_feedthrough]
-        ft = [n for n in self.slaves if self.slaves[n].feedthrough]
+        ft = [n for n in self.slaves if any(l.from_feedthrough for l in self.links if l.src.name == n)]
         done: set[str] = set()
         while ft:
             ready = [n for n in ft if all(l.src.name in done or not l.from_feedthrough or l.src.name == n
@@ -127,7 +132,7 @@ class Master:
             if not ready:
                 raise CosimError(f"algebraic loop between feedthrough components {', '.join(ft)}")
             for n in ready:
-                links += [l for l in self.links if l.src.name == n]
+                links += [l for l in self.links if l.src.name == n and l.from_feedthrough]
                 done.add(n)
                 ft.remove(n)
         return links

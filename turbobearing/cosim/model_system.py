@@ -17,11 +17,24 @@ from turbobearing.cosim.system import System
 from turbobearing.errors import ParameterError
 from turbobearing.system.assembly import AssembledSystem
 
-BEARING_FMUS = {"floating_ring": "FloatingRingBearing.fmu"}
 ROTOR_FMU = "BeamRotor.fmu"
+SYSTEM_FMU = "TurbochargerSystem.fmu"
 JOURNAL = ("journal.x", "journal.y", "journal.vx", "journal.vy")
 COEFS = ("stiffness.xx", "stiffness.xy", "stiffness.yx", "stiffness.yy",
          "damping.xx", "damping.xy", "damping.yx", "damping.yy")
+
+
+def bearing_fmus() -> dict[str, str]:
+    """Bearing kind -> its FMU file (from ``bearing.BEARING_COMPONENTS``)."""
+    from turbobearing.cosim.bearing import BEARING_COMPONENTS
+
+    return {kind: f"{c.fmu_name}.fmu" for kind, c in BEARING_COMPONENTS.items()}
+
+
+def fmu_files(model) -> list[str]:
+    """The FMU files a model's co-simulation needs (one per bearing kind, the rotor, the whole system)."""
+    kinds = bearing_fmus()
+    return sorted({kinds[b.kind] for b in model.bearings if b.kind in kinds}) + [ROTOR_FMU, SYSTEM_FMU]
 
 
 def system_for_model(model, fmu_dir, step=1e-5, method="interface", operation=None) -> System:
@@ -33,12 +46,13 @@ def system_for_model(model, fmu_dir, step=1e-5, method="interface", operation=No
     rotor_start = dict(operation or {})
     sysm.add_component("rotor", fmu_dir / ROTOR_FMU, **rotor_start)
     loads = AssembledSystem(model, n_modes=None).static_loads()
+    fmus = bearing_fmus()
     for i, b in enumerate(model.bearings):
-        if b.kind not in BEARING_FMUS:
-            raise ParameterError(f"bearing {b.name!r}: no FMU for bearing kind {b.kind!r} (available: {', '.join(BEARING_FMUS)})")
+        if b.kind not in fmus:
+            raise ParameterError(f"bearing {b.name!r}: no FMU for bearing kind {b.kind!r} (available: {', '.join(fmus)})")
         start = {p.name: p.start for p in mp.bearing_parameters(data, i)}
         start["init.load.x"], start["init.load.y"] = loads[i]
-        sysm.add_component(b.name, fmu_dir / BEARING_FMUS[b.kind], **start)
+        sysm.add_component(b.name, fmu_dir / fmus[b.kind], **start)
     for b in model.bearings:
         for q in JOURNAL:
             sysm.connect(f"rotor.{b.name}.{q}", f"{b.name}.{q}")

@@ -19,10 +19,10 @@ from __future__ import annotations
 import copy
 import math
 import tomllib
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from turbobearing.cosim.toml_write import dumps
-from turbobearing.errors import ParameterError
+from turbobearing.errors import ParameterError, TurbobearingError
 from turbobearing.lubricant import SAE_GRADES
 
 # keys that are structural (integers that pick nodes or counts, grids) although numeric
@@ -144,6 +144,31 @@ class ModelParameter:
     unit: str
     description: str
     start: float
+    # the range the loader checks (None: unchecked), in the parameter's unit
+    lo: float | None = None
+    hi: float | None = None
+    lo_inclusive: bool = True
+    hi_inclusive: bool = True
+
+
+def with_ranges(params: list[ModelParameter], source: str) -> list[ModelParameter]:
+    """``params`` with the ranges the loader checks when it parses ``source`` (recorded while it parses:
+    the same checks the component's initialisation runs, so an FMU's min/max are what it enforces)."""
+    from turbobearing.model.loader import parse_model
+    from turbobearing.model.schema import recorded_ranges
+
+    with recorded_ranges() as ranges:
+        try:
+            parse_model(source, "<ranges>")
+        except TurbobearingError:
+            pass
+    out = []
+    for p in params:
+        *table, key = p.path
+        where = "".join(f"[{k}]" if isinstance(k, int) else (f".{k}" if i else k) for i, k in enumerate(table))
+        r = ranges.get((where, key))
+        out.append(replace(p, lo=r[0], hi=r[1], lo_inclusive=r[2], hi_inclusive=r[3]) if r else p)
+    return out
 
 
 def _table_kind(path: tuple, data: dict) -> str | None:
@@ -218,9 +243,9 @@ def ensure_tables(data: dict, bearing_index: int | None = None) -> dict:
 def bearing_parameters(data: dict, index: int) -> list[ModelParameter]:
     """Parameters of bearing ``index`` of a model document (names relative to its table) + gravity."""
     data = ensure_tables(data, index)
-    b = data["bearing"][index]
     out: list[ModelParameter] = []
-    context = f"bearing {b.get('name', index)!r}"
+    # no bearing name in the texts: one FMU file serves every bearing of its kind (start values per instance)
+    context = "bearing"
     _oil_parameters(data, ("bearing", index), "", context, out)
     _flatten(data, ("bearing", index), "", context, out, skip=frozenset({"oil", "linearized"}))
     _flatten(data, ("model",), "model", "", out)

@@ -29,7 +29,7 @@ import numpy as np
 from turbobearing.bearings import coupling as C
 from turbobearing.cosim import interface_model as IM
 from turbobearing.cosim import modelparams as mp
-from turbobearing.cosim.stepping import advance
+from turbobearing.cosim.stepping import advance, max_steps_var
 from turbobearing.cosim.component import Component, Var
 from turbobearing.errors import TurbobearingError
 from turbobearing.model.loader import parse_model
@@ -50,14 +50,15 @@ class RotorComponent(Component):
         super().__init__()
         self.source = model_source
         data = tomllib.loads(model_source)
-        self.model_params = mp.rotor_parameters(data)
+        self.model_params = mp.with_ranges(mp.rotor_parameters(data), model_source)
         model = parse_model(model_source, "<embedded model>")
         self.stations = [b.name for b in model.bearings]
         self.points = [p.name for p in model.outputs]
         for p in self.model_params:
-            self.add(Var(p.name, "parameter", p.unit, p.description, p.start))
+            self.add(Var.parameter(p))
         self.add(Var("solver.n_modes", "parameter", "1", "fixed-interface modes kept by the Craig-Bampton reduction",
                      DEFAULT_MODES, type="Integer", lo=0, hi=200))
+        self.add(max_steps_var())
         self.add(Var("solver.rtol", "parameter", "1", "relative tolerance of the rotor's internal integration",
                      1e-4, lo=1e-10, hi=1e-1))
         self.add(Var("solver.integrator", "parameter", "1",
@@ -78,7 +79,7 @@ class RotorComponent(Component):
         self._row_map = []  # (output vr, channel name)
         init = self._initial_outputs(model)
         for name, unit, desc in [("shaft.set_speed", "rad/s", "set speed of the drive"),
-                                 ("shaft.speed", "rad/s", "shaft speed"), ("shaft.angle", "rad", "shaft angle")]:
+                                 ("shaft.speed", "rad/s", "shaft spin speed about +z"), ("shaft.angle", "rad", "shaft rotation angle about +z")]:
             ch = {"shaft.set_speed": "rotor/set_speed", "shaft.speed": "rotor/speed", "shaft.angle": "rotor/angle"}[name]
             self._row_map.append((self.add(Var(name, "output", unit, desc, init.get(ch, 0.0))), ch))
         for s in self.stations:
@@ -93,9 +94,12 @@ class RotorComponent(Component):
                 what = "displacement" if unit == "m" else "velocity"
                 self._row_map.append((self.add(Var(f"{p}.{q}", "output", unit, f"output point {p}: {what} {q[-1]}",
                                                    init.get(ch, 0.0))), ch))
-        # the rotor as each bearing sees it (interface coupling): computed only when read
+        # the rotor as each bearing sees it (interface coupling): computed only when read, from the state and
+        # the inputs held over the last step (the prediction), so they depend on every input
+        inputs = tuple(v.name for v in self.vars if v.causality == "input")
         self.g_if = self.new_group()
-        self.if_vrs = [np.array([self.add(Var(f"{s}.{n}", "output", u, f"{s} journal: {d}", 0.0, group=self.g_if))
+        self.if_vrs = [np.array([self.add(Var(f"{s}.{n}", "output", u, f"{s} journal: {d}", 0.0, depends_on=inputs,
+                                              group=self.g_if))
                                  for n, u, d in zip(IM.NAMES, IM.UNITS, IM.DESCRIPTIONS)])
                        for s in self.stations]
         self.finish_declaration()
@@ -124,6 +128,7 @@ class RotorComponent(Component):
         n = sysm.n
         self.y = AssembledSystem(model, n_modes=n_modes).initial_state()[:2 * n + 2].copy()
         self.rtol = float(self.v[self.index["solver.rtol"]])
+        self.max_steps = float(self.v[self.index["solver.max_steps"]])
         self.atol = sysm.atol(self.rtol)
         self.views = [sysm.params_slice(b) for b in range(len(sysm.bearings))]
         rot = sysm.rotor
@@ -182,7 +187,7 @@ class RotorComponent(Component):
         y = self.y
         self._hold_inputs()
         self.h_int = advance(y, t, h, self.h_int, self.system.S, self.atol, self.rtol, self.bout, self.stats,
-                             self.work if self.use_rosw else None, "rotor")
+                             self.work if self.use_rosw else None, "rotor", "", self.max_steps)
         self.h_last = h
         self._outputs(t + h)
 
@@ -197,7 +202,7 @@ class RotorComponent(Component):
             for a, b in zip(self.work_pred, self.work):
                 a[...] = b
             advance(y_end, t, h, self.h_int, self.system.S, self.atol, self.rtol, self.bout, self.stats_pred,
-                    self.work_pred if self.use_rosw else None, "rotor (interface prediction)")
+                    self.work_pred if self.use_rosw else None, "rotor (interface prediction)", "", self.max_steps)
         sig = np.zeros(IM.N_SIGNALS)
         for b in range(len(self.stations)):
             IM.station_interface(self.system, t, self.y, b, self.bout, sig, h, y_end)

@@ -6,11 +6,9 @@ import time
 from pathlib import Path
 
 from turbobearing.cosim.master import Master
-from turbobearing.cosim.model_system import record_map, system_for_model
+from turbobearing.cosim.model_system import SYSTEM_FMU, record_map, system_for_model
 from turbobearing.system.simulate import SimulationRecord
 from turbobearing.units import RPM
-
-SYSTEM_FMU = "TurbochargerSystem.fmu"
 
 
 def operation_values(from_rpm=None, to_rpm=None, duration=None) -> dict:

@@ -191,38 +191,45 @@ class FmuSlave:
         self.f.freeLibrary()
 
 
-def _component_classes():
-    from turbobearing.cosim.bearing import FloatingRingComponent
+def component_classes() -> dict:
+    """FMU class name -> the component it exposes (bearings from ``bearing.BEARING_COMPONENTS``)."""
+    from turbobearing.cosim.bearing import BEARING_COMPONENTS
     from turbobearing.cosim.rotor import RotorComponent
     from turbobearing.cosim.turbocharger import TurbochargerComponent
 
-    return {"FloatingRingBearing": FloatingRingComponent, "BeamRotor": RotorComponent,
+    return {**{c.fmu_name: c for c in BEARING_COMPONENTS.values()}, "BeamRotor": RotorComponent,
             "TurbochargerSystem": TurbochargerComponent}
 
 
-def has_component(fmu) -> bool:
-    """True if ``fmu`` is one of turbobearing's FMUs (model name and embedded model file), whose component
-    the in-process mode runs without FMI."""
-    from fmpy import read_model_description
+def _identity(fmu) -> dict | None:
+    """resources/turbobearing.json of one of our FMUs (which FMU class, model, code), else None."""
+    import json
+    try:
+        with zipfile.ZipFile(fmu) as z:
+            names = z.namelist()
+            if "resources/turbobearing.json" not in names or "resources/model.toml" not in names:
+                return None
+            return json.loads(z.read("resources/turbobearing.json"))
+    except (OSError, zipfile.BadZipFile, ValueError):
+        return None
 
-    if read_model_description(str(fmu), validate=False).modelName not in _component_classes():
-        return False
-    with zipfile.ZipFile(fmu) as z:
-        return "resources/model.toml" in z.namelist()
+
+def has_component(fmu) -> bool:
+    """True if ``fmu`` is one of turbobearing's FMUs, whose component the in-process mode runs without FMI."""
+    ident = _identity(fmu)
+    return ident is not None and ident.get("fmu") in component_classes()
 
 
 def component_for_fmu(fmu):
-    """The in-process component of one of our FMUs: its class from the model name, its model file from
-    the FMU's resources."""
-    from fmpy import read_model_description
-
-    classes = _component_classes()
-    md = read_model_description(str(fmu))
-    if md.modelName not in classes:
-        raise CosimError(f"{fmu}: in-process mode knows only turbobearing FMUs ({', '.join(classes)}), not {md.modelName!r}")
+    """The in-process component of one of our FMUs: its class from resources/turbobearing.json, its model
+    file from the FMU's resources."""
+    classes = component_classes()
+    ident = _identity(fmu)
+    if ident is None or ident.get("fmu") not in classes:
+        raise CosimError(f"{fmu}: in-process mode knows only turbobearing FMUs ({', '.join(classes)})")
     with zipfile.ZipFile(fmu) as z:
         text = z.read("resources/model.toml").decode("utf-8")
-    return classes[md.modelName](text)
+    return classes[ident["fmu"]](text)
 
 
 class InprocSlave:

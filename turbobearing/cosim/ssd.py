@@ -7,6 +7,11 @@
   no element for them); the step also as the OSP ``FixedStepAlgorithm`` annotation, the only place
   libcosim reads it from (without it ``CosimExecution.from_ssp_file`` segfaults).
 * ``write_ssp`` zips the .ssd and the FMUs (``resources/``) into an .ssp archive.
+* What a host reproduces: an SSP 1.0 host steps the connections as its own master does (libcosim: fixed
+  step Jacobi). The file's ``description`` says which coupling it was written for and whether such a host
+  reproduces it (``COUPLING_NOTE``): the Jacobi coupling yes (libcosim equals our master to 1e-10,
+  tests/test_cosim_hosts.py); the interface, Gauss-Seidel and implicit couplings no, their step order
+  lives only in the annotation.
 """
 
 from __future__ import annotations
@@ -34,6 +39,24 @@ for _p, _u in NS.items():
     ET.register_namespace(_p, _u)
 
 
+COUPLING_NOTE = {
+    "jacobi": "Jacobi coupling: every connection is used, all outputs are read at the communication point, then all "
+              "inputs set, then every FMU steps. A fixed-step Jacobi host (libcosim) reproduces turbobearing's run.",
+    "gauss-seidel": "Gauss-Seidel coupling: the FMUs step one after the other in the order of the annotation "
+                    "org.turbobearing.cosim, which SSP 1.0 cannot express; a Jacobi host (libcosim) runs these "
+                    "connections as a Jacobi step instead and does not reproduce turbobearing's run.",
+    "implicit": "implicit coupling: outputs passed on in feedthrough order and the bearings' stiffness and damping "
+                "connections used within the step (annotation org.turbobearing.cosim); a Jacobi host (libcosim) "
+                "runs these connections as a Jacobi step and does not reproduce turbobearing's run.",
+    "interface": "interface coupling (turbobearing's default): the bearings step first on the rotor's journal model "
+                 "(the interface.* connections) and the rotor then holds their step-mean forces (force_mean.*); the "
+                 "order is in the annotation org.turbobearing.cosim, which SSP 1.0 cannot express. A Jacobi host "
+                 "(libcosim) runs these connections as a Jacobi step and does not reproduce turbobearing's run "
+                 "(measured 3.5 percent off on the nose y after 10 ms); for such a host write the file with "
+                 "--coupling jacobi.",
+}
+
+
 def _q(prefix, tag):
     return f"{{{NS[prefix]}}}{tag}"
 
@@ -48,7 +71,9 @@ def write_ssd(system: System, path, fmu_dir=None, inline_parameters=False):
     """Write SSP 1.0 SystemStructure.ssd; start values go to <component>_start.ssv files
     next to it (or inline with ``inline_parameters=True``)."""
     path = Path(path)
-    root = ET.Element(_q("ssd", "SystemStructureDescription"), {"version": "1.0", "name": system.name})
+    root = ET.Element(_q("ssd", "SystemStructureDescription"), {
+        "version": "1.0", "name": system.name, "generationTool": "turbobearing", "author": "turbobearing developers",
+        "license": "MIT", "description": f"Written for the {COUPLING_NOTE.get(system.method, system.method)}"})
     sysel = ET.SubElement(root, _q("ssd", "System"), {"name": system.name})
     elements = ET.SubElement(sysel, _q("ssd", "Elements"))
     for comp in system.components.values():

@@ -1,27 +1,54 @@
 """One communication step of a component's compiled system: the integrator call, its failure as a clear
-error, and the first internal step of the next call. Shared by the bearing, rotor and turbocharger
-components."""
+error, the work limit, and the first internal step of the next call. Shared by the bearing, rotor and
+turbocharger components.
+
+The work limit (parameter ``solver.max_steps``, ``MAX_STEPS`` by default): a communication step that needs
+more internal steps (accepted or rejected) stops there and is refused (fmi2Discard, the state as before
+it). At 5 µs a bearing takes 1-6 internal steps, the rotor 1-3, the whole-system FMU at 100 µs 2-10;
+absurd inputs (a journal at 1 km/s) made one doStep run 30-48 s before.
+"""
 
 from __future__ import annotations
 
 import numpy as np
 
+from turbobearing.cosim.component import Var
 from turbobearing.errors import TurbobearingError
 from turbobearing.system import integrators as I
+
+MAX_STEPS = 500
+
+
+class WorkLimitError(TurbobearingError):
+    """A communication step needed more internal steps than ``solver.max_steps``."""
+
+
+def max_steps_var() -> Var:
+    return Var("solver.max_steps", "parameter", "1",
+               "work limit: internal integration steps (accepted or rejected) one communication step may take; "
+               "a step that needs more is refused (fmi2Discard)", MAX_STEPS, type="Integer", lo=1, hi=10**9)
 
 # no records inside a communication step: a one-row buffer and the next sampling time at infinity
 _NO_RECORD = (np.array([np.inf]), np.zeros(1), np.zeros((1, 1)))
 
 
-def advance(y, t, h, h_int, S, atol, rtol, bout, stats, work=None, what="component", hint=""):
-    """Integrate y from t to t + h (rosw keeping ``work`` across calls; dopri5 if ``work`` is None) and
-    return the first internal step for the next call: this call's mean step (the last step, cut short to
-    land on t + h, is often tiny and would make every call start small)."""
+def advance(y, t, h, h_int, S, atol, rtol, bout, stats, work=None, what="component", hint="", max_steps=np.inf):
+    """Integrate y from t to t + h (rosw keeping ``work`` across calls; dopri5 if ``work`` is None) in at
+    most ``max_steps`` internal steps and return the first internal step for the next call: this call's
+    mean step (the last step, cut short to land on t + h, is often tiny and would make every call start small)."""
     t_end = t + h
     steps0 = stats[I.STAT_STEPS]
     t_rec, rec_t, rec = _NO_RECORD
     args = (y, t, t_end, min(h_int, h), S, atol, rtol, h, np.inf, t_rec, rec_t, rec, bout, stats)
-    tt, _, _, status = I.rosw_work(*args, *work) if work is not None else I.dopri5(*args)
+    stats[I.STAT_BUDGET] = max_steps
+    try:
+        tt, _, _, status = I.rosw_work(*args, *work) if work is not None else I.dopri5(*args)
+    finally:
+        stats[I.STAT_BUDGET] = np.inf
+    if status == I.STATUS_BUDGET:
+        raise WorkLimitError(f"{what}: the step from t = {t:.9g} s (h = {h:.6g} s) needed more than {max_steps:g} internal "
+                             f"steps and stopped at t = {tt:.9g} s (parameter solver.max_steps = {max_steps:g}); the "
+                             f"inputs ask for an extremely fine integration{hint or ''}")
     if status == I.STATUS_NONFINITE or (status == I.STATUS_UNDERFLOW and t_end - tt > 1e-12 * max(1.0, abs(t_end))):
         cause = "non-finite state" if status == I.STATUS_NONFINITE else "step size underflow"
         raise TurbobearingError(f"{what}: internal integration failed at t = {tt:.9g} s ({cause}){hint}")

@@ -22,7 +22,7 @@ import tomllib
 import numpy as np
 
 from turbobearing.cosim import modelparams as mp
-from turbobearing.cosim.stepping import advance
+from turbobearing.cosim.stepping import advance, max_steps_var
 from turbobearing.cosim.component import Component, Var, fmi_unit
 from turbobearing.errors import TurbobearingError
 from turbobearing.model.loader import parse_model
@@ -42,6 +42,23 @@ def output_name(channel: str) -> str:
     return ".".join(parts[1:])
 
 
+def _description(channel: str) -> str:
+    """What a results channel holds, in words (the variable's description)."""
+    from turbobearing.cosim.bearing import output_description
+
+    parts = channel.split("/")
+    what = {"x": "displacement x", "y": "displacement y", "vx": "velocity x", "vy": "velocity y"}
+    if parts[0] == "rotor":
+        return {"set_speed": "set speed of the drive", "speed": "shaft spin speed about +z",
+                "angle": "shaft rotation angle about +z"}.get(parts[1], parts[1])
+    if parts[0] == "outputs":
+        return f"output point {parts[1]}: {what.get(parts[2], parts[2])}"
+    name, out = parts[1], parts[2]
+    if out.startswith("journal."):
+        return f"{name} journal {what.get(out.split('.')[1], out)}"
+    return f"{name} bearing: {output_description(out)}"
+
+
 class TurbochargerComponent(Component):
     state_attributes = ("y", "h_int", "work")
     restore_attributes = ("y", "h_int")
@@ -52,18 +69,20 @@ class TurbochargerComponent(Component):
         self.source = model_source
         data = tomllib.loads(model_source)
         model = parse_model(model_source, "<embedded model>")
-        self.rotor_params = mp.rotor_parameters(data)
+        self.rotor_params = mp.with_ranges(mp.rotor_parameters(data), model_source)
         for p in self.rotor_params:
-            self.add(Var(p.name, "parameter", p.unit, p.description, p.start))
+            self.add(Var.parameter(p))
         self.bearing_params = []
         for i, b in enumerate(model.bearings):
             # gravity and the model's name are the rotor's (model.*): not repeated per bearing
-            params = [p for p in mp.bearing_parameters(data, i) if not p.name.startswith("model.")]
+            params = [p for p in mp.with_ranges(mp.bearing_parameters(data, i), model_source)
+                      if not p.name.startswith("model.")]
             self.bearing_params.append((b.name, params))
             for p in params:
-                self.add(Var(f"{b.name}.{p.name}", "parameter", p.unit, f"{b.name}: {p.description}", p.start))
+                self.add(Var.parameter(p, f"{b.name}.{p.name}", f"{b.name} {p.description}"))
         self.add(Var("solver.n_modes", "parameter", "1", "fixed-interface modes kept by the Craig-Bampton reduction",
                      DEFAULT_MODES, type="Integer", lo=0, hi=200))
+        self.add(max_steps_var())
         self.add(Var("solver.rtol", "parameter", "1", "relative tolerance of the internal integration",
                      1e-4, lo=1e-10, hi=1e-1))
         self.housing_vrs = [np.array([self.add(Var(f"{b.name}.housing.{q}", "input", u,
@@ -71,7 +90,7 @@ class TurbochargerComponent(Component):
                                       for q, u, d in _HOUSING]) for b in model.bearings]
         system = AssembledSystem(model)
         init = self._initial_row(system)
-        self.out_vrs = np.array([self.add(Var(output_name(ch), "output", fmi_unit(u), ch.replace("/", " "), x))
+        self.out_vrs = np.array([self.add(Var(output_name(ch), "output", fmi_unit(u), _description(ch), x))
                                  for (ch, u), x in zip(system.channels(), init)])
         self.finish_declaration()
         self.y = np.zeros(0)
@@ -97,6 +116,7 @@ class TurbochargerComponent(Component):
         self.system = AssembledSystem(model, n_modes=int(self.v[self.index["solver.n_modes"]]))
         self.y = self.system.initial_state()
         self.rtol = float(self.v[self.index["solver.rtol"]])
+        self.max_steps = float(self.v[self.index["solver.max_steps"]])
         self.atol = self.system.atol(self.rtol)
         self.bout = np.zeros(self.system.bout_size)
         self.dy = np.zeros_like(self.y)
@@ -116,7 +136,7 @@ class TurbochargerComponent(Component):
             ext[b, 4:8] = self.v[vrs]
             ext[b, 8] = t
         self.h_int = advance(self.y, t, h, self.h_int, self.system.S, self.atol, self.rtol, self.bout, self.stats,
-                             self.work, "turbocharger", "; a bearing may be in hard contact")
+                             self.work, "turbocharger", "; a bearing may be in hard contact", self.max_steps)
         self._outputs(t + h)
 
     def _refresh(self, group: int) -> None:  # every output is a state or follows from one: no lazy groups

@@ -7,11 +7,26 @@ range; keys a table does not know are reported too (a typo must not be silently 
 from __future__ import annotations
 
 import math
+from contextlib import contextmanager
 from typing import Any
 
 from turbobearing.errors import ModelFileError, interval
 
 _REQUIRED = object()
+
+# the ranges checked while ``recorded_ranges()`` is active: {(table path, key): (lo, hi, lo_inclusive, hi_inclusive)}
+_RANGES: dict | None = None
+
+
+@contextmanager
+def recorded_ranges():
+    """Record every range a parser checks (the FMUs publish them as min/max: one source of truth)."""
+    global _RANGES
+    saved, _RANGES = _RANGES, {}
+    try:
+        yield _RANGES
+    finally:
+        _RANGES = saved
 
 
 class Table:
@@ -49,7 +64,12 @@ class Table:
         return self.data[key]
 
     # -- typed getters -------------------------------------------------------------------------------
+    def _record(self, key, lo, hi, lo_inclusive=True, hi_inclusive=True) -> None:
+        if _RANGES is not None and (lo is not None or hi is not None):
+            _RANGES[(self.where, key)] = (lo, hi, lo_inclusive, hi_inclusive)
+
     def number(self, key, default=_REQUIRED, lo=None, hi=None, lo_inclusive=True, hi_inclusive=True) -> float:
+        self._record(key, lo, hi, lo_inclusive, hi_inclusive)
         v = self._raw(key, default)
         if v is default and key not in self.data:
             return v
@@ -72,6 +92,7 @@ class Table:
         return self.number(key, default, lo=0.0)
 
     def integer(self, key, default=_REQUIRED, lo=None, hi=None) -> int:
+        self._record(key, lo, hi)
         v = self._raw(key, default)
         if v is default and key not in self.data:
             return v
