@@ -54,7 +54,7 @@ from turbobearing.errors import ParameterError
 
 PACKAGE = "turbobearing"
 PACKAGE_DIR = Path(turbobearing.__file__).resolve().parent
-PACKAGE_EXCLUDE = {"cli", "fmu", "__main__.py", "__pycache__"}
+PACKAGE_EXCLUDE = {"cli", "fmu", "studies", "__main__.py", "__pycache__"}  # not what an FMU runs
 FMU_SRC = Path(fmu_src.__file__).resolve().parent
 #: what the FMUs import at run time (the importing machine's requirements)
 RUNTIME_PACKAGES = ("numpy", "scipy", "numba")
