@@ -2,10 +2,13 @@
 
 from numba import njit
 
+from turbobearing.bearings.axial_linear import axial_linear_kernel
+from turbobearing.bearings.axial_load import axial_load_kernel
 from turbobearing.bearings.coupling import input_force_kernel
 from turbobearing.bearings.floating_ring import floating_ring_kernel
-from turbobearing.bearings.interface import FLOATING_RING, INPUT_FORCE, LINEAR
+from turbobearing.bearings.interface import AXIAL_LINEAR, AXIAL_LOAD, FLOATING_RING, INPUT_FORCE, LINEAR, THRUST
 from turbobearing.bearings.linear import linear_kernel
+from turbobearing.bearings.thrust import thrust_kernel
 
 
 @njit(cache=True)
@@ -16,3 +19,9 @@ def bearing_kernel(kind, p, ws, state, kin, dstate, out):
         linear_kernel(p, ws, state, kin, dstate, out)
     elif kind == INPUT_FORCE:
         input_force_kernel(p, ws, state, kin, dstate, out)
+    elif kind == THRUST:
+        thrust_kernel(p, ws, state, kin, dstate, out)
+    elif kind == AXIAL_LINEAR:
+        axial_linear_kernel(p, ws, state, kin, dstate, out)
+    elif kind == AXIAL_LOAD:
+        axial_load_kernel(p, ws, state, kin, dstate, out)

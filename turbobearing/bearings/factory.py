@@ -4,9 +4,12 @@ from __future__ import annotations
 
 import dataclasses
 
+from turbobearing.bearings.axial_linear import AxialLinearBearing
+from turbobearing.bearings.axial_specs import AxialLinearSpec, ThrustBearingSpec
 from turbobearing.bearings.floating_ring import FloatingRingBearing
 from turbobearing.bearings.linear import LinearBearing
 from turbobearing.bearings.specs import FILM_MODELS, BallSFDSpec, FloatingRingSpec
+from turbobearing.bearings.thrust import ThrustBearing
 from turbobearing.errors import ParameterError
 from turbobearing.rotor.components import LinearSupport
 
@@ -27,6 +30,10 @@ def build_bearing(spec, gravity=9.81, film: str | None = None):
         return LinearBearing.from_support(spec)
     if isinstance(spec, FloatingRingSpec):
         return FloatingRingBearing(spec, gravity=gravity)
+    if isinstance(spec, ThrustBearingSpec):
+        return ThrustBearing(spec)
+    if isinstance(spec, AxialLinearSpec):
+        return AxialLinearBearing(spec)
     if isinstance(spec, BallSFDSpec):
         raise ParameterError(f"bearing {spec.name!r}: the ball-bearing/SFD model is not available yet; "
                              "its modal stand-in ([bearing.linearized]) serves modes and campbell")

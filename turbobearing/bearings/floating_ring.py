@@ -27,7 +27,7 @@ from numba import njit
 
 from turbobearing.bearings.interface import (
     FLOATING_RING, KIN_HVX, KIN_HVY, KIN_HX, KIN_HY, KIN_JVX, KIN_JVY, KIN_JX, KIN_JY, KIN_OMEGA,
-    OUT_FX, OUT_FY, OUT_HFX, OUT_HFY, OUT_HTZ, OUT_TZ, N_FORCE, Bearing, kinematics,
+    OUT_FX, OUT_FY, OUT_FZ, OUT_HFX, OUT_HFY, OUT_HFZ, OUT_HTZ, OUT_TZ, N_FORCE, Bearing, kinematics,
 )
 from turbobearing.bearings.specs import FloatingRingSpec
 from turbobearing.errors import ParameterError
@@ -177,6 +177,8 @@ def floating_ring_kernel(p, ws, state, kin, dstate, out):
     out[OUT_HFX] = -fo_[fo.FX]
     out[OUT_HFY] = -fo_[fo.FY]
     out[OUT_HTZ] = fo_[fo.T_OUTER]
+    out[OUT_FZ] = 0.0
+    out[OUT_HFZ] = 0.0
     out[D_WR] = w_r
     out[D_RATIO] = w_r / w_j if w_j != 0.0 else 0.0
     out[D_RX] = state[S_X]

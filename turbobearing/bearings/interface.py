@@ -11,8 +11,9 @@ A bearing sits between a journal (a rotor node) and a housing. Its compiled kern
 ``dstate`` written: time derivatives of ``state``
 ``out``    written: forces in the OUT_* layout below, then the kind's diagnostics
 
-All vectors are inertial x (horizontal), y (vertical, gravity along −y). Forces and torques are those
-acting ON the journal and ON the housing.
+All vectors are inertial x (horizontal), y (vertical, gravity along −y), z the rotor axis. Forces and
+torques are those acting ON the journal and ON the housing. Every kernel writes every OUT_* entry (a radial
+bearing writes 0 to the axial ones, an axial bearing 0 to the lateral ones).
 """
 
 from __future__ import annotations
@@ -21,28 +22,33 @@ import numpy as np
 
 from turbobearing.errors import ParameterError
 
-# kinematic inputs
-KIN_JX, KIN_JY, KIN_JVX, KIN_JVY, KIN_OMEGA, KIN_HX, KIN_HY, KIN_HVX, KIN_HVY = range(9)
-N_KIN = 9
+# kinematic inputs (the axial ones appended: radial bearings and their FMUs use the first N_KIN_RADIAL)
+(KIN_JX, KIN_JY, KIN_JVX, KIN_JVY, KIN_OMEGA, KIN_HX, KIN_HY, KIN_HVX, KIN_HVY,
+ KIN_JZ, KIN_JVZ, KIN_HZ, KIN_HVZ, N_KIN) = range(14)
+N_KIN_RADIAL = KIN_HVY + 1
 KIN_NAMES = ("journal.x", "journal.y", "journal.vx", "journal.vy", "shaft.speed",
-             "housing.x", "housing.y", "housing.vx", "housing.vy")
+             "housing.x", "housing.y", "housing.vx", "housing.vy",
+             "journal.z", "journal.vz", "housing.z", "housing.vz")
 
 # force outputs: the common head of every kernel's ``out``
-OUT_FX, OUT_FY, OUT_MX, OUT_MY, OUT_TZ, OUT_HFX, OUT_HFY, OUT_HTZ = range(8)
-N_FORCE = 8
+OUT_FX, OUT_FY, OUT_MX, OUT_MY, OUT_TZ, OUT_HFX, OUT_HFY, OUT_HTZ, OUT_FZ, OUT_HFZ, N_FORCE = range(11)
 FORCE_NAMES = ("force.x", "force.y", "moment.x", "moment.y", "friction_torque",
-               "housing_force.x", "housing_force.y", "housing_torque")
-FORCE_UNITS = ("N", "N", "N*m", "N*m", "N*m", "N", "N", "N*m")
+               "housing_force.x", "housing_force.y", "housing_torque", "force.z", "housing_force.z")
+FORCE_UNITS = ("N", "N", "N*m", "N*m", "N*m", "N", "N", "N*m", "N", "N")
 
-# kind ids used by the compiled dispatcher
+# kind ids used by the compiled dispatcher (the axial kinds from FIRST_AXIAL on)
 LINEAR, FLOATING_RING, BALL_SFD, INPUT_FORCE = 0, 1, 2, 3
+FIRST_AXIAL = 10
+THRUST, AXIAL_LINEAR, AXIAL_LOAD = FIRST_AXIAL, FIRST_AXIAL + 1, FIRST_AXIAL + 2
 
 
-def kinematics(journal=(0.0, 0.0, 0.0, 0.0), speed=0.0, housing=(0.0, 0.0, 0.0, 0.0)) -> np.ndarray:
-    """Pack (x, y, vx, vy) of journal and housing and the shaft speed into a KIN vector, checked finite."""
-    kin = np.array([*journal[:4], speed, *housing[:4]], dtype=np.float64)
+def kinematics(journal=(0.0, 0.0, 0.0, 0.0), speed=0.0, housing=(0.0, 0.0, 0.0, 0.0),
+               axial=(0.0, 0.0, 0.0, 0.0)) -> np.ndarray:
+    """Pack (x, y, vx, vy) of journal and housing, the shaft speed and the axial (z_j, vz_j, z_h, vz_h)
+    into a KIN vector, checked finite."""
+    kin = np.array([*journal[:4], speed, *housing[:4], *axial[:4]], dtype=np.float64)
     if kin.shape != (N_KIN,):
-        raise ParameterError("journal and housing kinematics need (x, y, vx, vy) each")
+        raise ParameterError("journal and housing kinematics need (x, y, vx, vy) each, the axial ones (z_j, vz_j, z_h, vz_h)")
     bad = [KIN_NAMES[i] for i in np.flatnonzero(~np.isfinite(kin))]
     if bad:
         raise ParameterError(f"bearing input {bad[0]} is not finite ({kin[KIN_NAMES.index(bad[0])]})")
@@ -58,6 +64,7 @@ class Bearing:
 
     kind_id: int
     kernel = None
+    axial = False  # True for the kinds that carry axial force (they act on the journal's z DOF only)
     state_names: tuple[str, ...] = ()
     state_units: tuple[str, ...] = ()
     diag_names: tuple[str, ...] = ()

@@ -70,13 +70,55 @@ def operating_points(model, speed_rpm, film=None, coefficients=False):
     return result
 
 
+# --- thrust bearings: their own block (key "axial_bearings" in the JSON) -----------------------------
+AXIAL_FIELDS = (  # (key in the JSON, thrust bearing output, factor, unit)
+    ("displacement_um", "displacement", 1e6, "µm"),
+    ("h_min_plus_z_um", "plus_z.h_min", 1e6, "µm"),
+    ("h_min_minus_z_um", "minus_z.h_min", 1e6, "µm"),
+    ("force_plus_z_N", "plus_z.force", 1.0, "N"),
+    ("force_minus_z_N", "minus_z.force", 1.0, "N"),
+    ("p_max_plus_z_MPa", "plus_z.p_max", 1e-6, "MPa"),
+    ("p_max_minus_z_MPa", "minus_z.p_max", 1e-6, "MPa"),
+    ("temperature_plus_z_C", "plus_z.temperature", None, "°C"),
+    ("temperature_minus_z_C", "minus_z.temperature", None, "°C"),
+    ("power_loss_W", "power_loss", 1.0, "W"),
+    ("oil_flow_l_per_min", "oil_flow", 6e4, "l/min"),
+    ("friction_torque_Nm", "friction_torque", 1.0, "N m"),
+    ("contact", "contact", 1.0, "-"),
+)
+
+
+def axial_operating_points(model, speed_rpm):
+    """{thrust bearing name: {field: value}}: the collar position that carries the model's axial load at
+    the speed, with both faces' films (empty without thrust bearings)."""
+    from turbobearing.bearings.axial_load import AxialLoad
+    from turbobearing.bearings.factory import build_bearing
+    from turbobearing.bearings.thrust import ThrustBearing
+    from turbobearing.rotor import build_rotor
+
+    speed = speed_rpm * RPM
+    load = 0.0
+    if model.axial_load is not None:
+        load = AxialLoad(model.axial_load, build_rotor(model.rotor).total_mass).force(speed)
+    thrust = [b for b in (build_bearing(s) for s in model.axial_bearings) if isinstance(b, ThrustBearing)]
+    result = {}
+    for b in thrust:  # the whole axial load on each (one thrust bearing per rotor is the rule)
+        out = b.operating_point(load, speed)
+        row = {"load_N": load}
+        for key, name, factor, _ in AXIAL_FIELDS:
+            row[key] = kelvin_to_celsius(out[name]) if factor is None else out[name] * factor
+        result[b.name] = row
+    return result
+
+
 def run(args):
     from turbobearing.model.loader import load_model
 
     model = load_model(args.model)
     points = operating_points(model, args.speed, args.film, args.coefficients)
+    axial = axial_operating_points(model, args.speed)
     if args.json:
-        print(json.dumps({"speed_rpm": args.speed, "bearings": points}))
+        print(json.dumps({"speed_rpm": args.speed, "bearings": points, "axial_bearings": axial}))
         return 0
     names = list(points)
     print(f"{model.name}: steady floating-ring operating points at {args.speed:.0f} rpm")
@@ -92,4 +134,8 @@ def run(args):
                 C = points[n][f"{film}_damping_Ns_per_m"]
                 print(f"  {n} {film} film: K = [[{K[0][0]:.4g}, {K[0][1]:.4g}], [{K[1][0]:.4g}, {K[1][1]:.4g}]] N/m, "
                       f"C = [[{C[0][0]:.4g}, {C[0][1]:.4g}], [{C[1][0]:.4g}, {C[1][1]:.4g}]] N s/m")
+    for n, row in axial.items():
+        print(f"{n}: thrust bearing under {row['load_N']:.4g} N axial load")
+        for key, _, _, unit in AXIAL_FIELDS:
+            print(f"  {key + ' (' + unit + ')':26s}{row[key]:14.4g}")
     return 0

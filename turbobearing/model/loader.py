@@ -24,6 +24,7 @@ from turbobearing.bearings.specs import (
 )
 from turbobearing.errors import ModelFileError, ParameterError
 from turbobearing.lubricant import SAE_GRADES, Oil
+from turbobearing.model import axial
 from turbobearing.model.schema import Table
 from turbobearing.model.system_model import OutputPoint, SystemModel
 from turbobearing.rotor.components import (
@@ -102,6 +103,8 @@ def _parse(top: Table, text: str, origin: str) -> SystemModel:
         if nodes.count(b.node) > 1:
             raise ModelFileError(f"{origin}: bearings {[x.name for x in bearings if x.node == b.node]} share node {b.node}")
 
+    axial_bearings = axial.axial_bearings(top, n_nodes, _oil)
+    load, gravity = axial.axial_load(top, n_nodes, gravity)
     operation, campbell = _operation(top.table("operation"))
     outputs = tuple(_output(t, n_nodes) for t in top.tables("output"))
     top.finish()
@@ -116,6 +119,8 @@ def _parse(top: Table, text: str, origin: str) -> SystemModel:
         campbell_speeds=campbell,
         source=text,
         origin=origin,
+        axial_bearings=axial_bearings,
+        axial_load=load,
     )
 
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from turbobearing.bearings.axial_specs import AxialLinearSpec, AxialLoadSpec, ThrustBearingSpec
 from turbobearing.bearings.specs import BallSFDSpec, FloatingRingSpec
 from turbobearing.rotor.components import BeamRotorSpec, JeffcottRotorSpec, LinearSupport
 from turbobearing.speed_profile import SpeedProfile
@@ -30,6 +31,8 @@ class SystemModel:
     campbell_speeds: tuple[float, ...]  # rad/s, default speed grid for modes/Campbell
     source: str  # the model file text, embedded in results and FMUs
     origin: str  # built-in name or file path
+    axial_bearings: tuple[ThrustBearingSpec | AxialLinearSpec, ...] = ()
+    axial_load: AxialLoadSpec | None = None
 
     def output(self, name: str) -> OutputPoint:
         for p in self.outputs:

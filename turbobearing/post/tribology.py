@@ -1,5 +1,5 @@
 """Bearing tribology against speed (seed 000 § 5.2, seed 003 § 4): per window of shaft revolutions the
-mean, minimum and maximum of every floating-ring diagnostic the file holds.
+mean, minimum and maximum of every floating-ring and thrust-bearing diagnostic the file holds.
 
 The figures show what each quantity is judged by: eccentricities ε (max; beyond ~0.9 the rigid-film
 picture fails), h_min and h_min/σ (Eq. 25; min: wear), p_max (max), film temperatures (max, °C),
@@ -25,18 +25,24 @@ QUANTITIES = (
     "inner.side_flow", "outer.side_flow", "oil_flow", "inner.clearance", "outer.clearance",
     "inner.supply_pressure", "inner.cavitated_fraction", "outer.cavitated_fraction",
     "inner.contact", "outer.contact", "feed_starved", "friction_torque",
+    # thrust bearings (bearings/thrust.py): each collar face
+    "plus_z.h_min", "minus_z.h_min", "plus_z.p_max", "minus_z.p_max", "plus_z.temperature", "minus_z.temperature",
+    "plus_z.power_loss", "minus_z.power_loss", "plus_z.oil_flow", "minus_z.oil_flow", "contact", "displacement",
 )
 
 # panel -> (quantities, statistic shown, y label)
 PANELS = {
     "eps": (("inner.eps", "outer.eps"), "max", "eccentricity ratio ε (max)"),
-    "h_min": (("inner.h_min", "outer.h_min"), "min", "h_min (min)"),
+    "h_min": (("inner.h_min", "outer.h_min", "plus_z.h_min", "minus_z.h_min"), "min", "h_min (min)"),
     "h_min_sigma": (("inner.h_min_sigma", "outer.h_min_sigma"), "min", "h_min / σ (min, Eq. 25)"),
-    "p_max": (("inner.p_max", "outer.p_max"), "max", "p_max (max)"),
-    "temperature": (("inner.temperature", "outer.temperature"), "max", "film temperature (max)"),
-    "power_loss": (("inner.power_loss", "outer.power_loss", "power_loss"), "mean", "power loss (mean)"),
+    "p_max": (("inner.p_max", "outer.p_max", "plus_z.p_max", "minus_z.p_max"), "max", "p_max (max)"),
+    "temperature": (("inner.temperature", "outer.temperature", "plus_z.temperature", "minus_z.temperature"), "max",
+                    "film temperature (max)"),
+    "power_loss": (("inner.power_loss", "outer.power_loss", "plus_z.power_loss", "minus_z.power_loss", "power_loss"),
+                   "mean", "power loss (mean)"),
     "ring_speed_ratio": (("ring.speed_ratio",), "mean", "ring speed ratio ω_R/Ω (mean)"),
-    "oil_flow": (("inner.side_flow", "outer.side_flow", "oil_flow"), "mean", "oil flow (mean)"),
+    "oil_flow": (("inner.side_flow", "outer.side_flow", "plus_z.oil_flow", "minus_z.oil_flow", "oil_flow"), "mean",
+                 "oil flow (mean)"),
 }
 
 

@@ -17,9 +17,10 @@ def bearing_reactions(rotor, nodes, gravity=9.81) -> list[tuple[float, float]]:
         raise ParameterError("a static load needs at least one bearing node")
     K = rotor.K.copy()
     for node in nodes:
-        for name in ("x", "y"):
+        for name in ("x", "y", "z"):  # z (when carried) only holds the free axial motion; it is decoupled
             i = rotor.dof(node, name)
-            K[i, i] += _STIFF
+            if i >= 0:
+                K[i, i] += _STIFF
     try:
         q = np.linalg.solve(K, rotor.gravity_force(gravity))
     except np.linalg.LinAlgError:

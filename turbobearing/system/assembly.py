@@ -11,12 +11,15 @@ import math
 
 import numpy as np
 
+from turbobearing.bearings.axial import axial_equilibrium
+from turbobearing.bearings.axial_load import AxialLoad
 from turbobearing.bearings.coupling import InputForceBearing
 from turbobearing.bearings.factory import build_bearing
 from turbobearing.bearings.floating_ring import FloatingRingBearing, steady_state
 from turbobearing.errors import ParameterError
 from turbobearing.model.system_model import SystemModel
 from turbobearing.rotor import BeamRotor, build_rotor, craig_bampton
+from turbobearing.rotor.axial import RigidAxialRotor
 from turbobearing.rotor.components import BeamRotorSpec
 from turbobearing.rotor.statics import bearing_reactions
 from turbobearing.speed_profile import SpeedProfile
@@ -53,14 +56,22 @@ class AssembledSystem:
         nodes = sorted({b.node for b in model.bearings})
         if not nodes:
             raise ParameterError(f"model {model.name!r} has no bearings: a time simulation needs a supported rotor")
+        axial = axial_elements(model, full)
+        if axial and not isinstance(full, BeamRotor):
+            raise ParameterError(f"model {model.name!r}: axial bearings and loads need a beam rotor")
+        if axial and full.layout.has("z"):  # the axial beam DOF at the axial nodes stay physical
+            nodes = sorted(set(nodes) | {b.node for b in axial})
         if isinstance(full, BeamRotor) and n_modes is not None:
             self.rotor = craig_bampton(full, nodes, n_modes)
         else:
             self.rotor = full
+        if axial and not full.layout.has("z"):
+            self.rotor = RigidAxialRotor(self.rotor)
         if external_bearings:
             self.bearings = [InputForceBearing(s.name, s.node) for s in model.bearings]
         else:
             self.bearings = [build_bearing(s, model.gravity, film) for s in model.bearings]
+        self.bearings += axial  # after the radial ones: static_loads()[i] belongs to bearing i
         self.polar_inertia = rotor_polar_inertia(model.rotor)
         if self.profile.drive == "controller" and self.polar_inertia <= 0.0:
             raise ParameterError("a speed controller drive needs a rotor with polar inertia (bodies with polar_inertia_kgm2)")
@@ -102,7 +113,10 @@ class AssembledSystem:
                    (f"outputs/{p.name}/vx", "m/s"), (f"outputs/{p.name}/vy", "m/s")]
         for b in self.bearings:
             base = f"bearings/{b.name}/"
-            ch += [(base + "journal.x", "m"), (base + "journal.y", "m"), (base + "journal.vx", "m/s"), (base + "journal.vy", "m/s")]
+            if b.axial:
+                ch += [(base + "journal.z", "m"), (base + "journal.vz", "m/s"), (base + "housing.z", "m"), (base + "housing.vz", "m/s")]
+            else:
+                ch += [(base + "journal.x", "m"), (base + "journal.y", "m"), (base + "journal.vx", "m/s"), (base + "journal.vy", "m/s")]
             ch += list(zip((base + name for name in b.out_names), b.out_units))
         return ch
 
@@ -117,7 +131,14 @@ class AssembledSystem:
         loads = self.static_loads()
         rot = self.rotor
         fixed = {}
+        axial = [b for b in self.bearings if b.axial]
+        z0 = axial_equilibrium(axial, w0) if axial else 0.0
+        for b in axial:
+            fixed[rot.dof(b.node, "z")] = z0
         for i, b in enumerate(self.bearings):
+            if b.axial:
+                y[self.state_slice(i)] = b.start_state(z0, w0)
+                continue
             st = b.initial_state(w0) if isinstance(b, FloatingRingBearing) else b.initial_state()
             jpos = (0.0, 0.0)
             if isinstance(b, FloatingRingBearing) and w0 > 0.0:
@@ -141,7 +162,7 @@ class AssembledSystem:
 
     def static_loads(self) -> list[tuple[float, float]]:
         """Force (N) the rotor's weight puts on each journal (full rotor on rigid point supports)."""
-        return bearing_reactions(self.full_rotor, [b.node for b in self.bearings], self.model.gravity)
+        return bearing_reactions(self.full_rotor, [b.node for b in self.bearings if not b.axial], self.model.gravity)
 
     def state_scales(self) -> np.ndarray:
         """Typical magnitude of each state; absolute tolerances are rtol × these.
@@ -189,11 +210,14 @@ def pack_system(rotor, bearings, output_rows, profile, polar_inertia, gravity):
         Q = rotor.unbalance_force(0.5 * math.pi, 1.0, 0.0)  # Re(z) = 0, Im(z) = 1
         V = np.stack([Minv @ rotor.gravity_force(gravity), Minv @ P, Minv @ Q])
     nb = len(bearings)
-    bdof = np.full((nb, 4), -1, dtype=np.int64)
+    bdof = np.full((nb, R_.N_BDOF), -1, dtype=np.int64)
     if rotor is not None:
         for i, b in enumerate(bearings):
-            for j, name in enumerate(("x", "y", "rx", "ry")):
-                bdof[i, j] = rotor.dof(b.node, name)
+            names = ("z",) if b.axial else ("x", "y", "rx", "ry")  # the coordinates the kind acts on
+            for name in names:
+                bdof[i, _BDOF[name]] = rotor.dof(b.node, name)
+            if b.axial and bdof[i, R_.BDOF_Z] < 0:
+                raise ParameterError(f"axial bearing {b.name!r}: the rotor has no axial DOF at node {b.node}")
     bkind = np.array([b.kind_id for b in bearings], dtype=np.int64)
     poff = np.cumsum([0] + [b.params.size for b in bearings]).astype(np.int64)
     ws = [b.workspace() for b in bearings]
@@ -214,10 +238,21 @@ def pack_system(rotor, bearings, output_rows, profile, polar_inertia, gravity):
     scal[R_.SC_NP] = len(output_rows)
     P_all = np.concatenate([b.params for b in bearings]) if nb else np.zeros(0)
     WS_all = np.concatenate(ws) if ws else np.zeros(0)
-    ext = np.zeros((nb, 9))  # housings at rest unless a host moves them (FMUs, engine block)
+    ext = np.zeros((nb, R_.N_EXT))  # housings at rest unless a host moves them (FMUs, engine block)
     S = (np.ascontiguousarray(A), np.ascontiguousarray(Minv), np.ascontiguousarray(V), bdof, bkind,
          P_all, poff, WS_all, wsoff, soff, ooff, np.ascontiguousarray(Rm), scal, ext)
     return S, soff, ooff
+
+
+_BDOF = {"x": R_.BDOF_X, "y": R_.BDOF_Y, "rx": R_.BDOF_RX, "ry": R_.BDOF_RY, "z": R_.BDOF_Z}
+
+
+def axial_elements(model: SystemModel, rotor) -> list:
+    """The axial bearing objects of a model, then its axial load (if any)."""
+    out = [build_bearing(s) for s in model.axial_bearings]
+    if model.axial_load is not None:
+        out.append(AxialLoad(model.axial_load, rotor.total_mass))
+    return out
 
 
 _STATE_SCALE = {"m": 1e-6, "m/s": 1e-6 * 2 * math.pi * 2000.0, "rad/s": 10.0, "K": 1.0}

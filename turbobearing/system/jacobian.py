@@ -6,8 +6,8 @@ full right-hand side was two thirds of all right-hand-side evaluations. Here
 
 * the rotor block is exact: at a given speed Ω and acceleration Ω̇ the rotor is linear,
   ∂q̈/∂q = −(M⁻¹K + Ω² M⁻¹K_spin + Ω̇ M⁻¹G), ∂q̈/∂q̇ = −(M⁻¹C + Ω M⁻¹G), ∂q̇/∂q̇ = I;
-* each bearing's part is forward differences of its kernel alone, perturbing its journal (x, y, vx, vy)
-  and its own states (one kernel call each instead of a whole right-hand side), with the journal force
+* each bearing's part is forward differences of its kernel alone, perturbing its journal (x, y, vx, vy
+  of a radial bearing, z, vz of an axial one) and its own states (one kernel call each instead of a whole right-hand side), with the journal force
   entering through M⁻¹ and, for a controller drive, the friction torque through Ω̇;
 * the two drive columns (φ, Ω: unbalance, gyroscopics, film speeds) are differences of the whole
   right-hand side.
@@ -24,8 +24,12 @@ import numpy as np
 from numba import njit
 
 from turbobearing.bearings.dispatch import bearing_kernel
-from turbobearing.bearings.interface import N_KIN, OUT_FX, OUT_FY, OUT_MX, OUT_MY, OUT_TZ
-from turbobearing.system.rhs import DRIVE_CONTROLLER, SC_DRIVE, SC_IP, SC_N, SC_NB, bearing_kinematics, rhs
+from turbobearing.bearings.interface import (
+    KIN_JVX, KIN_JVY, KIN_JVZ, KIN_JX, KIN_JY, KIN_JZ, N_KIN, OUT_FX, OUT_FY, OUT_FZ, OUT_MX, OUT_MY, OUT_TZ,
+)
+from turbobearing.system.rhs import (
+    BDOF_RX, BDOF_RY, BDOF_X, BDOF_Y, BDOF_Z, DRIVE_CONTROLLER, SC_DRIVE, SC_IP, SC_N, SC_NB, bearing_kinematics, rhs,
+)
 
 
 @njit(cache=True)
@@ -83,6 +87,7 @@ def jacobian(t, y, f0, S, atol, rtol, bout, jac):
 
     kin = np.zeros(N_KIN)
     kp = np.zeros(N_KIN)
+    kvars = np.zeros((6, 2), dtype=np.int64)
     calls = 0
     for b in range(nb):
         s0 = soff[b]
@@ -99,18 +104,30 @@ def jacobian(t, y, f0, S, atol, rtol, bout, jac):
         bearing_kinematics(b, t, y, om, n, bdof, ext, kin)
         bearing_kernel(bkind[b], p, ws, st, kin, ds0, out0)
         calls += 1
-        ix = bdof[b, 0]
-        iy = bdof[b, 1]
-        irx = bdof[b, 2]
-        iry = bdof[b, 3]
-        # perturbed variables: journal x, y, vx, vy (when the rotor carries it), then the bearing's states
-        nk = 4 if n > 0 else 0
+        ix = bdof[b, BDOF_X]
+        iy = bdof[b, BDOF_Y]
+        irx = bdof[b, BDOF_RX]
+        iry = bdof[b, BDOF_RY]
+        iz = bdof[b, BDOF_Z]
+        # perturbed variables: the journal coordinates the bearing acts on (when the rotor carries them),
+        # as (KIN index, y column) pairs, then the bearing's own states
+        nk = 0
+        if n > 0 and ix >= 0:
+            kvars[0, 0], kvars[0, 1] = KIN_JX, ix
+            kvars[1, 0], kvars[1, 1] = KIN_JY, iy
+            kvars[2, 0], kvars[2, 1] = KIN_JVX, n + ix
+            kvars[3, 0], kvars[3, 1] = KIN_JVY, n + iy
+            nk = 4
+        if n > 0 and iz >= 0:
+            kvars[nk, 0], kvars[nk, 1] = KIN_JZ, iz
+            kvars[nk + 1, 0], kvars[nk + 1, 1] = KIN_JVZ, n + iz
+            nk += 2
         for v in range(nk + ns):
             kp[:] = kin
             if v < nk:
-                col = (ix, iy, n + ix, n + iy)[v]
+                col = kvars[v, 1]
                 d = _fd_step(y, col, atol, rtol)
-                kp[v] = kin[v] + d
+                kp[kvars[v, 0]] = kin[kvars[v, 0]] + d
                 bearing_kernel(bkind[b], p, ws, st, kp, ds, out)
             else:
                 k = v - nk
@@ -123,16 +140,24 @@ def jacobian(t, y, f0, S, atol, rtol, bout, jac):
             for r in range(ns):
                 jac[s0 + r, col] += (ds[r] - ds0[r]) / d
             if n > 0:
-                dfx = (out[OUT_FX] - out0[OUT_FX]) / d
-                dfy = (out[OUT_FY] - out0[OUT_FY]) / d
-                dmx = (out[OUT_MX] - out0[OUT_MX]) / d if irx >= 0 else 0.0
-                dmy = (out[OUT_MY] - out0[OUT_MY]) / d if irx >= 0 else 0.0
                 dw = (out[OUT_TZ] - out0[OUT_TZ]) / (d * ip) if controller else 0.0
-                for i in range(n):
-                    a = Minv[i, ix] * dfx + Minv[i, iy] * dfy + g_omd[i] * dw
-                    if irx >= 0:
-                        a += Minv[i, irx] * dmx + Minv[i, iry] * dmy
-                    jac[n + i, col] += a
+                if ix >= 0:
+                    dfx = (out[OUT_FX] - out0[OUT_FX]) / d
+                    dfy = (out[OUT_FY] - out0[OUT_FY]) / d
+                    dmx = (out[OUT_MX] - out0[OUT_MX]) / d if irx >= 0 else 0.0
+                    dmy = (out[OUT_MY] - out0[OUT_MY]) / d if irx >= 0 else 0.0
+                    for i in range(n):
+                        a = Minv[i, ix] * dfx + Minv[i, iy] * dfy
+                        if irx >= 0:
+                            a += Minv[i, irx] * dmx + Minv[i, iry] * dmy
+                        jac[n + i, col] += a
+                if iz >= 0:
+                    dfz = (out[OUT_FZ] - out0[OUT_FZ]) / d
+                    for i in range(n):
+                        jac[n + i, col] += Minv[i, iz] * dfz
+                if controller:
+                    for i in range(n):
+                        jac[n + i, col] += g_omd[i] * dw
             if controller:
                 jac[2 * n + 1, col] += (out[OUT_TZ] - out0[OUT_TZ]) / (d * ip)
     return calls

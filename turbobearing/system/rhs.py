@@ -10,7 +10,8 @@ Everything the right-hand side needs travels in one tuple ``S`` built by ``assem
 ``A``      (4, n, n)  M⁻¹K, M⁻¹C, M⁻¹G, M⁻¹K_spin
 ``Minv``   (n, n)     M⁻¹ (bearing forces enter through its columns)
 ``V``      (3, n)     M⁻¹ f_grav, M⁻¹ P, M⁻¹ Q (unbalance f = Re(z) P + Im(z) Q, z = (Ω² − iΩ̇) e^{iφ})
-``bdof``   (nb, 4)    rotor DOF of each bearing's journal: x, y, rx, ry (−1 if absent)
+``bdof``   (nb, 5)    rotor DOF of each bearing's journal: x, y, rx, ry, z (``BDOF_*``; −1 if absent or not
+                      acted on: a radial bearing has no z, an axial one only z)
 ``bkind``  (nb,)      bearing kind ids
 ``P, poff``           packed bearing parameters, bearing b in P[poff[b]:poff[b+1]]
 ``WS, wsoff``         bearing workspaces (warm starts), same scheme
@@ -18,9 +19,10 @@ Everything the right-hand side needs travels in one tuple ``S`` built by ``assem
 ``ooff``   (nb+1,)    bearing b's outputs are bout[ooff[b]:ooff[b+1]]
 ``R``      (2 np, n)  rows giving (x, y) of each output point from q
 ``scal``              scalars, indices SC_* below
-``ext``    (nb, 9)    prescribed kinematics, linear in time from t0: journal x, y, vx, vy (used when the
-                      system has no rotor, n = 0: a bearing on its own, as in a bearing FMU), housing
-                      x, y, vx, vy (always; zero for a rigid housing), t0
+``ext``    (nb, 13)   prescribed kinematics, linear in time from t0 (``EXT_*``): journal x, y, vx, vy (used
+                      when the system has no rotor, n = 0: a bearing on its own, as in a bearing FMU),
+                      housing x, y, vx, vy (always; zero for a rigid housing), t0, then the axial
+                      journal z, vz (n = 0) and housing z, vz
 """
 
 from __future__ import annotations
@@ -29,10 +31,17 @@ import numpy as np
 from numba import njit
 
 from turbobearing.bearings.dispatch import bearing_kernel
-from turbobearing.bearings.interface import N_KIN, OUT_FX, OUT_FY, OUT_MX, OUT_MY, OUT_TZ
+from turbobearing.bearings.interface import (
+    KIN_HVX, KIN_HVY, KIN_HVZ, KIN_HX, KIN_HY, KIN_HZ, KIN_JVX, KIN_JVY, KIN_JVZ, KIN_JX, KIN_JY, KIN_JZ,
+    FIRST_AXIAL, KIN_OMEGA, N_KIN, OUT_FX, OUT_FY, OUT_FZ, OUT_MX, OUT_MY, OUT_TZ,
+)
 
 # positions in S of the entries hosts write to (bearing FMUs, the rotor FMU)
 S_P, S_WS, S_SCAL, S_EXT = 5, 7, 12, 13
+
+BDOF_X, BDOF_Y, BDOF_RX, BDOF_RY, BDOF_Z, N_BDOF = range(6)
+(EXT_JX, EXT_JY, EXT_JVX, EXT_JVY, EXT_HX, EXT_HY, EXT_HVX, EXT_HVY, EXT_T0,
+ EXT_JZ, EXT_JVZ, EXT_HZ, EXT_HVZ, N_EXT) = range(14)
 
 SC_N, SC_DRIVE, SC_KR, SC_DR, SC_IP, SC_PROFILE, SC_W0, SC_W1, SC_T, SC_NB, SC_NP = range(11)
 N_SCAL = 11
@@ -56,25 +65,33 @@ def set_point(scal, t):
 @njit(cache=True)
 def bearing_kinematics(b, t, y, om, n, bdof, ext, kin):
     """Fill bearing b's KIN vector: journal from the rotor state (or prescribed through ``ext`` when the
-    system has no rotor), shaft speed om, housing from ``ext``."""
-    dt = t - ext[b, 8]
+    system has no rotor), shaft speed om, housing from ``ext``; a coordinate the bearing does not act on
+    is 0."""
+    dt = t - ext[b, EXT_T0]
     if n > 0:
-        ix = bdof[b, 0]
-        iy = bdof[b, 1]
-        kin[0] = y[ix]
-        kin[1] = y[iy]
-        kin[2] = y[n + ix]
-        kin[3] = y[n + iy]
+        ix = bdof[b, BDOF_X]
+        iy = bdof[b, BDOF_Y]
+        iz = bdof[b, BDOF_Z]
+        kin[KIN_JX] = y[ix] if ix >= 0 else 0.0
+        kin[KIN_JY] = y[iy] if iy >= 0 else 0.0
+        kin[KIN_JVX] = y[n + ix] if ix >= 0 else 0.0
+        kin[KIN_JVY] = y[n + iy] if iy >= 0 else 0.0
+        kin[KIN_JZ] = y[iz] if iz >= 0 else 0.0
+        kin[KIN_JVZ] = y[n + iz] if iz >= 0 else 0.0
     else:
-        kin[0] = ext[b, 0] + ext[b, 2] * dt
-        kin[1] = ext[b, 1] + ext[b, 3] * dt
-        kin[2] = ext[b, 2]
-        kin[3] = ext[b, 3]
-    kin[4] = om
-    kin[5] = ext[b, 4] + ext[b, 6] * dt
-    kin[6] = ext[b, 5] + ext[b, 7] * dt
-    kin[7] = ext[b, 6]
-    kin[8] = ext[b, 7]
+        kin[KIN_JX] = ext[b, EXT_JX] + ext[b, EXT_JVX] * dt
+        kin[KIN_JY] = ext[b, EXT_JY] + ext[b, EXT_JVY] * dt
+        kin[KIN_JVX] = ext[b, EXT_JVX]
+        kin[KIN_JVY] = ext[b, EXT_JVY]
+        kin[KIN_JZ] = ext[b, EXT_JZ] + ext[b, EXT_JVZ] * dt
+        kin[KIN_JVZ] = ext[b, EXT_JVZ]
+    kin[KIN_OMEGA] = om
+    kin[KIN_HX] = ext[b, EXT_HX] + ext[b, EXT_HVX] * dt
+    kin[KIN_HY] = ext[b, EXT_HY] + ext[b, EXT_HVY] * dt
+    kin[KIN_HVX] = ext[b, EXT_HVX]
+    kin[KIN_HVY] = ext[b, EXT_HVY]
+    kin[KIN_HZ] = ext[b, EXT_HZ] + ext[b, EXT_HVZ] * dt
+    kin[KIN_HVZ] = ext[b, EXT_HVZ]
 
 
 @njit(cache=True)
@@ -96,8 +113,9 @@ def rhs(t, y, S, dy, bout):
     kin = np.zeros(N_KIN)
     torque = 0.0
     for b in range(nb):
-        ix = bdof[b, 0]
-        iy = bdof[b, 1]
+        ix = bdof[b, BDOF_X]
+        iy = bdof[b, BDOF_Y]
+        iz = bdof[b, BDOF_Z]
         bearing_kinematics(b, t, y, om, n, bdof, ext, kin)
         s0 = soff[b]
         s1 = soff[b + 1]
@@ -107,17 +125,22 @@ def rhs(t, y, S, dy, bout):
         torque += out[OUT_TZ]
         if n == 0:
             continue
-        fx = out[OUT_FX]
-        fy = out[OUT_FY]
-        irx = bdof[b, 2]
-        iry = bdof[b, 3]
-        mx = out[OUT_MX] if irx >= 0 else 0.0
-        my = out[OUT_MY] if irx >= 0 else 0.0
-        for i in range(n):
-            a = Minv[i, ix] * fx + Minv[i, iy] * fy
-            if irx >= 0:
-                a += Minv[i, irx] * mx + Minv[i, iry] * my
-            acc[i] += a
+        if ix >= 0:
+            fx = out[OUT_FX]
+            fy = out[OUT_FY]
+            irx = bdof[b, BDOF_RX]
+            iry = bdof[b, BDOF_RY]
+            mx = out[OUT_MX] if irx >= 0 else 0.0
+            my = out[OUT_MY] if irx >= 0 else 0.0
+            for i in range(n):
+                a = Minv[i, ix] * fx + Minv[i, iy] * fy
+                if irx >= 0:
+                    a += Minv[i, irx] * mx + Minv[i, iry] * my
+                acc[i] += a
+        if iz >= 0:
+            fz = out[OUT_FZ]
+            for i in range(n):
+                acc[i] += Minv[i, iz] * fz
 
     if scal[SC_DRIVE] == DRIVE_PRESCRIBED:
         omd = a_set
@@ -173,18 +196,19 @@ def sample(t, y, S, dy, bout, row):
         row[k + 2] = R[2 * p] @ qd
         row[k + 3] = R[2 * p + 1] @ qd
         k += 4
+    kin = np.zeros(N_KIN)
     for b in range(nb):
-        if n > 0:
-            row[k] = q[bdof[b, 0]]
-            row[k + 1] = q[bdof[b, 1]]
-            row[k + 2] = qd[bdof[b, 0]]
-            row[k + 3] = qd[bdof[b, 1]]
+        bearing_kinematics(b, t, y, 0.0, n, bdof, ext, kin)
+        if bkind[b] >= FIRST_AXIAL:
+            row[k] = kin[KIN_JZ]
+            row[k + 1] = kin[KIN_JVZ]
+            row[k + 2] = kin[KIN_HZ]
+            row[k + 3] = kin[KIN_HVZ]
         else:
-            dt = t - ext[b, 8]
-            row[k] = ext[b, 0] + ext[b, 2] * dt
-            row[k + 1] = ext[b, 1] + ext[b, 3] * dt
-            row[k + 2] = ext[b, 2]
-            row[k + 3] = ext[b, 3]
+            row[k] = kin[KIN_JX]
+            row[k + 1] = kin[KIN_JY]
+            row[k + 2] = kin[KIN_JVX]
+            row[k + 3] = kin[KIN_JVY]
         k += 4
         m = ooff[b + 1] - ooff[b]
         row[k:k + m] = bout[ooff[b]:ooff[b + 1]]
