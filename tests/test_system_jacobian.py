@@ -35,8 +35,11 @@ def rhs_at(s, t, y):
 def central_jacobian(s, t, y, rtol):
     atol = s.atol(rtol)
     J = np.zeros((y.size, y.size))
+    # the thrust bearing's friction torque reaches dΩ/dt over I_p beside the drive terms, so a change of the
+    # axial coordinate by 1e-6 of its size drowns in their rounding there: 1e-4 (the torque is smooth in z)
+    axial = {s.rotor.dof(b.node, "z") for b in s.bearings if b.axial}
     for j in range(y.size):
-        d = 1e-6 * max(abs(y[j]), atol[j] / rtol)
+        d = (1e-4 if j in axial else 1e-6) * max(abs(y[j]), atol[j] / rtol)
         yp, ym = y.copy(), y.copy()
         yp[j] += d
         ym[j] -= d
@@ -60,7 +63,7 @@ def test_structured_jacobian_equals_differences_of_the_whole_rhs(name, drive):
     err = np.abs(jac - ref).max(axis=0) / scale
     assert err.max() < 1e-4, (int(err.argmax()), err.max())
     nb = len(s.bearings)
-    assert calls == nb + sum(4 + b.n_states for b in s.bearings)
+    assert calls == nb + sum((2 if b.axial else 4) + b.n_states for b in s.bearings)  # axial kinds: z, vz
 
 
 def test_reduced_w_solve_equals_dense_solve():
@@ -79,4 +82,10 @@ def test_reduced_w_solve_equals_dense_solve():
         u = r.copy()
         w_solve(jac, d, n, lu, piv, u, np.empty(N - n))
         ref = np.linalg.solve(d * np.eye(N) - jac, r)
-        assert np.allclose(u, ref, rtol=1e-9, atol=1e-12 * np.abs(ref).max())
+        # both are exact eliminations up to rounding. Since tc-ffrb has a thrust bearing (a stiff axial film on
+        # a light rigid axial coordinate, its torque on dΩ/dt over a small I_p), d I − J has condition numbers
+        # of 4e10–4e14 and the forward errors of the two solves differ by up to 5e-5 at h = 1e-7 (7e-9 at
+        # 1e-3; 1e-9 everywhere before): check the backward error, the solver's own guarantee, tightly
+        A = d * np.eye(N) - jac
+        assert np.abs(A @ u - r).max() <= 1e-10 * np.abs(r).max()
+        assert np.allclose(u, ref, rtol=1e-4, atol=1e-12 * np.abs(ref).max())

@@ -19,7 +19,7 @@ SPEED = 60000 * math.pi / 30
 @pytest.fixture(scope="module")
 def linear_system():
     m = load_model("tc-ffrb")
-    m = dataclasses.replace(m, bearings=tuple(linear_supports(m)), gravity=0.0)
+    m = dataclasses.replace(m, bearings=tuple(linear_supports(m)), gravity=0.0, axial_bearings=(), axial_load=None)
     return AssembledSystem(m, profile=SpeedProfile.constant(SPEED, 1.0, drive="prescribed"))
 
 

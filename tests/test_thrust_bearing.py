@@ -175,3 +175,20 @@ def test_axial_load_without_an_axial_support_is_refused():
     model = bed("false", "[axial_load]\nnode = 3\nforce_N = 5.0\n")
     with pytest.raises(ParameterError, match="axial_bearing"):
         AssembledSystem(model).initial_state()
+
+
+def test_bearing_command_json_has_the_thrust_operating_point():
+    import json
+    import subprocess
+    import sys
+
+    r = subprocess.run([sys.executable, "-m", "turbobearing", "bearing", "tc-ffrb", "--speed", "100000", "--json"],
+                       capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr
+    t = json.loads(r.stdout)["axial_bearings"]["thrust"]
+    assert t["load_N"] == pytest.approx(120.0)  # tc-ffrb's thrust table at its last point
+    assert t["force_plus_z_N"] - t["force_minus_z_N"] == pytest.approx(t["load_N"], rel=1e-6)
+    assert t["h_min_plus_z_um"] < t["h_min_minus_z_um"]  # the loaded face runs thinner
+    assert t["h_min_plus_z_um"] + t["h_min_minus_z_um"] == pytest.approx(80.0)  # the end play
+    assert t["temperature_plus_z_C"] > t["temperature_minus_z_C"] > 100.0 and t["power_loss_W"] > 0.0
+    assert t["contact"] == 0.0

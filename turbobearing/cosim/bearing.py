@@ -27,7 +27,7 @@ import tomllib
 import numpy as np
 
 from turbobearing.bearings.factory import build_bearing
-from turbobearing.bearings.interface import KIN_NAMES, N_KIN
+from turbobearing.bearings.interface import KIN_NAMES, N_KIN, N_KIN_RADIAL
 from turbobearing.bearings.linearisation import journal_coefficients
 from turbobearing.cosim.stepping import advance
 from turbobearing.cosim.component import Component, CosimInputError, Var, fmi_unit
@@ -56,6 +56,8 @@ _FORCE_DESC = {
     "friction_torque": "friction torque on the journal (about +z)",
     "housing_force.x": "force on the housing, x", "housing_force.y": "force on the housing, y",
     "housing_torque": "friction torque on the housing (about +z)",
+    "force.z": "axial force on the journal (0 for a radial bearing)",
+    "housing_force.z": "axial force on the housing (0 for a radial bearing)",
 }
 
 
@@ -82,7 +84,7 @@ class BearingComponent(Component):
         self.add(Var("solver.rtol", "parameter", "1", "relative tolerance of the bearing's internal integration",
                      1e-4, lo=1e-10, hi=1e-1))
         self.kin_vrs = np.array([self.add(Var(n, "input", u, d, 0.0, required=r))
-                                 for n, u, d, r in zip(KIN_NAMES, _KIN_UNITS, _KIN_DESC, _KIN_REQUIRED)])
+                                 for n, u, d, r in zip(KIN_NAMES[:N_KIN_RADIAL], _KIN_UNITS, _KIN_DESC, _KIN_REQUIRED)])
         self.if_vrs = np.array([self.add(Var(n, "input", u, d, 0.0))
                                 for n, u, d in zip(IM.NAMES, IM.UNITS, IM.DESCRIPTIONS)])
         self.g_out = self.new_group()
@@ -95,11 +97,11 @@ class BearingComponent(Component):
                                   for q in "xy"])
         self.out_vrs = np.array([
             self.add(Var(n, "output", fmi_unit(u), _FORCE_DESC.get(n, n.replace("_", " ")), 0.0,
-                         depends_on=KIN_NAMES, group=self.g_out))
+                         depends_on=KIN_NAMES[:N_KIN_RADIAL], group=self.g_out))
             for n, u in zip(proto.out_names, proto.out_units)])
         self.coef_vrs = np.array([
             self.add(Var(n, "output", u, f"linearised journal {n.split('.')[0]} {n.split('.')[1]} (K = -dF/dr, C = -dF/dv)",
-                         0.0, depends_on=KIN_NAMES, group=self.g_coef))
+                         0.0, depends_on=KIN_NAMES[:N_KIN_RADIAL], group=self.g_coef))
             for n, u in zip(COEF_NAMES, COEF_UNITS)])
         self.finish_declaration()
         self.y = np.zeros(2 + proto.n_states)
