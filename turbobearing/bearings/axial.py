@@ -15,13 +15,13 @@ class AxialBearing(Bearing):
 
     axial = True
 
-    def start_state(self, z: float, speed: float) -> np.ndarray:
+    def axial_start_state(self, z: float, speed: float) -> np.ndarray:
         """The bearing's own states at rest in axial position z (m) and shaft speed (rad/s)."""
         return self.initial_state()
 
     def axial_force(self, z: float, speed: float, state=None) -> float:
-        """Axial force (N) on the journal at position z at rest, states ``state`` (default: start_state)."""
-        st = self.start_state(z, speed) if state is None else state
+        """Axial force (N) on the journal at position z at rest, states ``state`` (default: axial_start_state)."""
+        st = self.axial_start_state(z, speed) if state is None else state
         _, out = self.evaluate(st, kinematics(speed=speed, axial=(z, 0.0, 0.0, 0.0)))
         return float(out[OUT_FZ])
 

@@ -221,7 +221,7 @@ def _pack_film(film, model, which, feed_holes):
     sigma = 1.25 * math.hypot(film.roughness_inner, film.roughness_outer)  # Gaussian rms ≈ 1.25 Ra
     contact = pack_contact(sigma=sigma)
     if model == "short":
-        return pack_short(feed=False, contact=contact), np.zeros(0)
+        return pack_short(feed=False, contact=contact, full_film=film.cavitation == "none"), np.zeros(0)
     if model == "database":
         from turbobearing.film.database_combined import get_combined, pack_combined
 
@@ -290,6 +290,14 @@ class FloatingRingBearing(Bearing):
         t_i = s.thermal.inner_film if s.thermal.inner_film is not None else s.supply_temperature
         t_o = s.thermal.outer_film if s.thermal.outer_film is not None else s.supply_temperature
         return np.array([0.0, 0.0, 0.0, 0.0, self.petroff_speed_ratio(t_i, t_o) * shaft_speed, t_i, t_o, 0.0])
+
+    def start_state(self, load, speed, housing=(0.0, 0.0)):
+        """The steady operating point under ``load`` at ``speed`` (``steady_state``); at rest the ring
+        centred, films at their start temperatures, journal at the housing centre."""
+        if speed > 0.0:
+            ss = steady_state(self, load, speed, housing)
+            return ss.state, ss.journal
+        return self.initial_state(0.0), (float(housing[0]), float(housing[1]))
 
     def operating_geometry(self, t_inner, t_outer):
         """(D_i, c_i, D_o, c_o) in m at the given film temperatures (K)."""

@@ -130,7 +130,7 @@ class ThrustBearing(AxialBearing):
         half = 0.5 * self.spec.end_play
         return -half, half
 
-    def start_state(self, z: float, speed: float) -> np.ndarray:
+    def axial_start_state(self, z: float, speed: float) -> np.ndarray:
         """Film temperatures in thermal equilibrium at rest in position z (fixed-point iteration of the
         energy balance; the flow and the power change slowly with the temperature)."""
         st = self.initial_state()
@@ -154,7 +154,7 @@ class ThrustBearing(AxialBearing):
             return self.axial_force(z, speed) + load
 
         z = brentq(net, lo, hi, xtol=1e-13, rtol=1e-12)
-        st = self.start_state(z, speed)
+        st = self.axial_start_state(z, speed)
         _, out = self.evaluate(st, kinematics(speed=speed, axial=(z, 0.0, 0.0, 0.0)))
         return self.outputs_dict(out)
 

@@ -15,7 +15,6 @@ from turbobearing.bearings.axial import axial_equilibrium
 from turbobearing.bearings.axial_load import AxialLoad
 from turbobearing.bearings.coupling import InputForceBearing
 from turbobearing.bearings.factory import build_bearing
-from turbobearing.bearings.floating_ring import FloatingRingBearing, steady_state
 from turbobearing.errors import ParameterError
 from turbobearing.model.system_model import SystemModel
 from turbobearing.rotor import BeamRotor, build_rotor, craig_bampton
@@ -137,14 +136,9 @@ class AssembledSystem:
             fixed[rot.dof(b.node, "z")] = z0
         for i, b in enumerate(self.bearings):
             if b.axial:
-                y[self.state_slice(i)] = b.start_state(z0, w0)
+                y[self.state_slice(i)] = b.axial_start_state(z0, w0)
                 continue
-            st = b.initial_state(w0) if isinstance(b, FloatingRingBearing) else b.initial_state()
-            jpos = (0.0, 0.0)
-            if isinstance(b, FloatingRingBearing) and w0 > 0.0:
-                ss = steady_state(b, loads[i], w0)
-                st = ss.state
-                jpos = ss.journal
+            st, jpos = b.start_state(loads[i], w0)
             y[self.state_slice(i)] = st
             fixed[rot.dof(b.node, "x")] = jpos[0]
             fixed[rot.dof(b.node, "y")] = jpos[1]
