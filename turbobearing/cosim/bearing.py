@@ -109,7 +109,7 @@ class BearingComponent(Component):
         self.h_int = 1e-7
         self.h_if = 1e-7
         self.mean = np.full(2, np.nan)  # no step yet
-        self.kin_eval = np.zeros(N_KIN)
+        self.kin_eval = np.zeros(N_KIN)  # a radial bearing's inputs fill the first N_KIN_RADIAL; axial ones stay 0
         self.state_ready = False
         self.start_kin = None
 
@@ -151,7 +151,7 @@ class BearingComponent(Component):
         self.mean = np.full(2, np.nan)
         self.state_ready = False
         self.start_kin = None
-        self.kin_eval[:] = self.v[self.kin_vrs]
+        self.kin_eval[:N_KIN_RADIAL] = self.v[self.kin_vrs]
 
     def _ensure_state(self) -> None:
         # the initial state needs the inputs at the start (shaft speed), which a host sets after leaving
@@ -175,7 +175,7 @@ class BearingComponent(Component):
     def _inputs_changed(self) -> None:
         super()._inputs_changed()
         if self.initialized:
-            self.kin_eval[:] = self.v[self.kin_vrs]
+            self.kin_eval[:N_KIN_RADIAL] = self.v[self.kin_vrs]
 
     def _refresh(self, group: int) -> None:
         self._ensure_state()
@@ -237,15 +237,15 @@ class BearingComponent(Component):
         self._end_kinematics(kin, h, *jm.journal())
 
     def _end_kinematics(self, kin, h, x, y, vx, vy) -> None:
-        self.kin_eval[:] = kin
+        self.kin_eval[:N_KIN_RADIAL] = kin
         self.kin_eval[0:4] = x, y, vx, vy
         self.kin_eval[5] = kin[5] + kin[7] * h
         self.kin_eval[6] = kin[6] + kin[8] * h
 
     def _outputs_at(self, kin) -> None:
         """Kernel outputs at the step's inputs (reused if the host already read them), checked finite."""
-        if self.stale[self.g_out] or not np.array_equal(self.kin_eval, kin):
-            self.kin_eval[:] = kin
+        if self.stale[self.g_out] or not np.array_equal(self.kin_eval[:N_KIN_RADIAL], kin):
+            self.kin_eval[:N_KIN_RADIAL] = kin
             self._refresh(self.g_out)
             self.stale[self.g_out] = False
         if not np.all(np.isfinite(self.out)):

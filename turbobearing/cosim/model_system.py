@@ -56,8 +56,9 @@ def system_for_model(model, fmu_dir, step=1e-5, method="interface", operation=No
 
 
 def record_map(model) -> list[tuple[str, str, str]]:
-    """(results channel, unit, "component.variable") in the monolithic model's channel order."""
-    system = AssembledSystem(model, n_modes=None)
+    """(results channel, unit, "component.variable") in the monolithic model's channel order (without
+    the axial kinds, which the decomposed system does not hold yet)."""
+    system = AssembledSystem(model.without_axial(), n_modes=None)
     out = []
     for ch, unit in system.channels():
         parts = ch.split("/")

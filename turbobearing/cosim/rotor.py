@@ -104,6 +104,7 @@ class RotorComponent(Component):
 
     def _initial_outputs(self, model) -> dict:
         """Start values of the outputs: the initial state of the model as built (no parameter changes)."""
+        model = model.without_axial()
         try:
             system = AssembledSystem(model, external_bearings=True)
             y0 = AssembledSystem(model).initial_state()[:2 * system.n + 2]
@@ -116,7 +117,7 @@ class RotorComponent(Component):
     def _initialize(self) -> None:
         values = {p.name: self.v[self.index[p.name]] for p in self.model_params}
         text = mp.model_text(self.source, self.model_params, values)
-        model = parse_model(text, "rotor parameters")
+        model = parse_model(text, "rotor parameters").without_axial()
         self.model = model
         n_modes = int(self.v[self.index["solver.n_modes"]])
         self.system = AssembledSystem(model, n_modes=n_modes, external_bearings=True)

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from turbobearing.bearings.axial_specs import AxialLinearSpec, AxialLoadSpec, ThrustBearingSpec
 from turbobearing.bearings.specs import BallSFDSpec, FloatingRingSpec
@@ -33,6 +33,11 @@ class SystemModel:
     origin: str  # built-in name or file path
     axial_bearings: tuple[ThrustBearingSpec | AxialLinearSpec, ...] = ()
     axial_load: AxialLoadSpec | None = None
+
+    def without_axial(self) -> "SystemModel":
+        """The model without its axial bearings and load (the rotor FMU of a co-simulation: the axial kinds
+        have no FMU of their own yet, so the decomposed system leaves them out)."""
+        return replace(self, axial_bearings=(), axial_load=None)
 
     def output(self, name: str) -> OutputPoint:
         for p in self.outputs:
