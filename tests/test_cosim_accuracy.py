@@ -33,7 +33,8 @@ def setup(fmus):
     model = load_model("tc-ffrb")
     w = RPM * math.pi / 30
     prof = dataclasses.replace(model.operation, speed_start=w, speed_end=w, duration=1.0)
-    ref = simulate(AssembledSystem(model, prof), T, rtol=1e-6, sample_rate=200e3)
+    # the decomposed system has no axial kinds (no FMU yet): the reference is the model without them
+    ref = simulate(AssembledSystem(model.without_axial(), prof), T, rtol=1e-6, sample_rate=200e3)
     return model, fmus, ref
 
 
@@ -73,7 +74,7 @@ def test_explicit_coupling_fails_at_a_step_the_implicit_one_survives(setup):
 
 def test_short_runup_matches_monolithic(setup):
     model, fmus, _ = setup
-    mono = simulate(AssembledSystem(model), 0.01, rtol=1e-6, sample_rate=200e3)
+    mono = simulate(AssembledSystem(model.without_axial()), 0.01, rtol=1e-6, sample_rate=200e3)
     rec = cosimulate(model, fmus, 0.01, 5e-6, "jacobi", None, inprocess=True)
     c = _compare(rec, mono)
     assert c["nose_err"] < 0.01 and c["ring_err"] < 0.01, c

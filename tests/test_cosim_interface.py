@@ -38,10 +38,10 @@ def model():
 def _rotor_with_forces(model, forces):
     w = 60000 * math.pi / 30
     prof = dataclasses.replace(model.operation, speed_start=w, speed_end=w, duration=1.0, drive="prescribed")
-    sysm = AssembledSystem(model, prof, external_bearings=True)
+    sysm = AssembledSystem(model.without_axial(), prof, external_bearings=True)
     for b, f in enumerate(forces):
         sysm.bearings[b].set_coupling(sysm.params_slice(b), f, np.zeros((2, 2)), np.zeros((2, 2)), (0, 0), (0, 0))
-    y = AssembledSystem(model, prof).initial_state()[:2 * sysm.n + 2]
+    y = AssembledSystem(model.without_axial(), prof).initial_state()[:2 * sysm.n + 2]
     y[sysm.n:2 * sysm.n] = 0.05 * np.random.default_rng(1).standard_normal(sysm.n)  # some motion
     return sysm, y
 
@@ -84,7 +84,7 @@ def test_local_model_reproduces_the_journal_acceleration_and_its_rate(model):
 def setup(model, fmus):
     w = RPM * math.pi / 30
     prof = dataclasses.replace(model.operation, speed_start=w, speed_end=w, duration=1.0)
-    ref = simulate(AssembledSystem(model, prof), T, rtol=1e-6, sample_rate=200e3)
+    ref = simulate(AssembledSystem(model.without_axial(), prof), T, rtol=1e-6, sample_rate=200e3)
     return fmus, ref
 
 
