@@ -4,10 +4,13 @@ from __future__ import annotations
 
 import dataclasses
 
+from turbobearing.bearings.axial_linear import AxialLinearBearing
+from turbobearing.bearings.axial_specs import AxialLinearSpec, ThrustBearingSpec
 from turbobearing.bearings.ball_sfd import BallSFDBearing
 from turbobearing.bearings.floating_ring import FloatingRingBearing
 from turbobearing.bearings.linear import LinearBearing
 from turbobearing.bearings.specs import FILM_MODELS, BallSFDSpec, FloatingRingSpec
+from turbobearing.bearings.thrust import ThrustBearing
 from turbobearing.errors import ParameterError
 from turbobearing.rotor.components import LinearSupport
 
@@ -32,6 +35,10 @@ def build_bearing(spec, gravity=9.81, film: str | None = None, thrust=None):
         return LinearBearing.from_support(spec)
     if isinstance(spec, FloatingRingSpec):
         return FloatingRingBearing(spec, gravity=gravity)
+    if isinstance(spec, ThrustBearingSpec):
+        return ThrustBearing(spec)
+    if isinstance(spec, AxialLinearSpec):
+        return AxialLinearBearing(spec)
     if isinstance(spec, BallSFDSpec):
         return BallSFDBearing(spec, gravity=gravity, thrust=thrust)
     raise ParameterError(f"unknown bearing description {type(spec).__name__}")

@@ -27,7 +27,7 @@ import tomllib
 import numpy as np
 
 from turbobearing.bearings.factory import build_bearing
-from turbobearing.bearings.interface import KIN_NAMES, N_KIN
+from turbobearing.bearings.interface import KIN_NAMES, N_KIN, N_KIN_RADIAL
 from turbobearing.bearings.linearisation import journal_coefficients
 from turbobearing.cosim.stepping import advance, max_steps_var
 from turbobearing.cosim.component import Component, CosimInputError, Var, fmi_unit
@@ -57,6 +57,8 @@ _FORCE_DESC = {
     "friction_torque": "friction torque of the bearing on the journal (about +z)",
     "housing_force.x": "force of the bearing on the housing, x", "housing_force.y": "force of the bearing on the housing, y",
     "housing_torque": "friction torque of the bearing on the housing (about +z)",
+    "force.z": "axial force of the bearing on the journal (0 for a radial bearing)",
+    "housing_force.z": "axial force of the bearing on the housing (0 for a radial bearing)",
 }
 # diagnostics: what a name's last part means, and whose it is (a bearing kind's outputs are named so)
 _DIAG_DESC = {
@@ -113,7 +115,7 @@ class BearingComponent(Component):
         self.add(Var("solver.rtol", "parameter", "1", "relative tolerance of the bearing's internal integration",
                      1e-4, lo=1e-10, hi=1e-1))
         self.kin_vrs = np.array([self.add(Var(n, "input", u, d, 0.0, required=r))
-                                 for n, u, d, r in zip(KIN_NAMES, _KIN_UNITS, _KIN_DESC, _KIN_REQUIRED)])
+                                 for n, u, d, r in zip(KIN_NAMES[:N_KIN_RADIAL], _KIN_UNITS, _KIN_DESC, _KIN_REQUIRED)])
         self.if_vrs = np.array([self.add(Var(n, "input", u, d, 0.0))
                                 for n, u, d in zip(IM.NAMES, IM.UNITS, IM.DESCRIPTIONS)])
         self.g_out = self.new_group()
@@ -123,21 +125,22 @@ class BearingComponent(Component):
         self.mean_vrs = np.array([self.add(Var(f"force_mean.{q}", "output", "N",
                                                f"mean force on the journal over the last step (impulse / step) with the "
                                                f"interface signals connected, {q}; otherwise (and before the first step) "
-                                               "the force at the inputs", 0.0, depends_on=KIN_NAMES, group=self.g_mean))
+                                               "the force at the inputs", 0.0, depends_on=KIN_NAMES[:N_KIN_RADIAL], group=self.g_mean))
                                   for q in "xy"])
         self.out_vrs = np.array([
-            self.add(Var(n, "output", fmi_unit(u), output_description(n), 0.0, depends_on=KIN_NAMES, group=self.g_out))
+            self.add(Var(n, "output", fmi_unit(u), output_description(n), 0.0, depends_on=KIN_NAMES[:N_KIN_RADIAL],
+                         group=self.g_out))
             for n, u in zip(proto.out_names, proto.out_units)])
         self.coef_vrs = np.array([
             self.add(Var(n, "output", u, f"linearised journal {n.split('.')[0]} {n.split('.')[1]} (K = -dF/dr, C = -dF/dv)",
-                         0.0, depends_on=KIN_NAMES, group=self.g_coef))
+                         0.0, depends_on=KIN_NAMES[:N_KIN_RADIAL], group=self.g_coef))
             for n, u in zip(COEF_NAMES, COEF_UNITS)])
         self.finish_declaration()
         self.y = np.zeros(2 + proto.n_states)
         self.h_int = 1e-7
         self.h_if = 1e-7
         self.mean = np.full(2, np.nan)  # no step yet
-        self.kin_eval = np.zeros(N_KIN)
+        self.kin_eval = np.zeros(N_KIN)  # a radial bearing's inputs fill the first N_KIN_RADIAL; axial ones stay 0
         self.state_ready = False
         self.start_kin = None
 
@@ -180,7 +183,7 @@ class BearingComponent(Component):
         self.mean = np.full(2, np.nan)
         self.state_ready = False
         self.start_kin = None
-        self.kin_eval[:] = self.v[self.kin_vrs]
+        self.kin_eval[:N_KIN_RADIAL] = self.v[self.kin_vrs]
 
     def _ensure_state(self) -> None:
         # the initial state needs the inputs at the start (shaft speed), which a host sets after leaving
@@ -204,7 +207,7 @@ class BearingComponent(Component):
     def _inputs_changed(self) -> None:
         super()._inputs_changed()
         if self.initialized:
-            self.kin_eval[:] = self.v[self.kin_vrs]
+            self.kin_eval[:N_KIN_RADIAL] = self.v[self.kin_vrs]
 
     def _refresh(self, group: int) -> None:
         self._ensure_state()
@@ -266,15 +269,15 @@ class BearingComponent(Component):
         self._end_kinematics(kin, h, *jm.journal())
 
     def _end_kinematics(self, kin, h, x, y, vx, vy) -> None:
-        self.kin_eval[:] = kin
+        self.kin_eval[:N_KIN_RADIAL] = kin
         self.kin_eval[0:4] = x, y, vx, vy
         self.kin_eval[5] = kin[5] + kin[7] * h
         self.kin_eval[6] = kin[6] + kin[8] * h
 
     def _outputs_at(self, kin) -> None:
         """Kernel outputs at the step's inputs (reused if the host already read them), checked finite."""
-        if self.stale[self.g_out] or not np.array_equal(self.kin_eval, kin):
-            self.kin_eval[:] = kin
+        if self.stale[self.g_out] or not np.array_equal(self.kin_eval[:N_KIN_RADIAL], kin):
+            self.kin_eval[:N_KIN_RADIAL] = kin
             self._refresh(self.g_out)
             self.stale[self.g_out] = False
         if not np.all(np.isfinite(self.out)):
