@@ -14,7 +14,7 @@ import numpy as np
 from turbobearing.bearings.axial import axial_equilibrium
 from turbobearing.bearings.axial_load import AxialLoad
 from turbobearing.bearings.coupling import InputForceBearing
-from turbobearing.bearings.factory import build_bearings
+from turbobearing.bearings.factory import build_bearing, build_bearings
 from turbobearing.errors import ParameterError
 from turbobearing.model.system_model import SystemModel
 from turbobearing.rotor import BeamRotor, build_rotor, craig_bampton
