@@ -47,9 +47,13 @@ PACKAGE = "turbobearing"
 PACKAGE_EXCLUDE = {"cli", "fmu", "__main__.py", "__pycache__"}
 FMU_SRC = HERE / "fmu_src"
 
+#: bearing FMU -> the model-file bearing kind it adapts (a model gets the FMUs of the kinds it has)
+BEARING_KINDS = {"FloatingRingBearing": "floating_ring", "BallBearingSFD": "ball_sfd"}
+
 #: FMU (model identifier = class name) -> module in fmu_src
 FMUS = {
     "FloatingRingBearing": "floating_ring",
+    "BallBearingSFD": "ball_sfd",
     "BeamRotor": "beam_rotor",
     "TurbochargerSystem": "turbocharger",
 }
@@ -227,6 +231,15 @@ def validate(fmu: Path) -> list[str]:
     return validate_fmu(str(fmu))
 
 
+def fmus_for(model="tc-ffrb") -> list[str]:
+    """The FMUs MODEL needs: the rotor, the whole system and the bearing FMU of each bearing kind it has."""
+    sys.path.insert(0, str(HERE))
+    from turbobearing.model.loader import load_model
+
+    kinds = {getattr(b, "kind", None) for b in load_model(model).bearings}
+    return [n for n in FMUS if n not in BEARING_KINDS or BEARING_KINDS[n] in kinds]
+
+
 def build_all(out, model="tc-ffrb", only=None, check=True, keep_stage=False) -> list[Path]:
     sys.path.insert(0, str(HERE))
     from turbobearing.model.loader import parse_model, read_model_text
@@ -234,7 +247,7 @@ def build_all(out, model="tc-ffrb", only=None, check=True, keep_stage=False) -> 
     text, origin = read_model_text(model)
     parse_model(text, origin)  # a broken model file fails here, not in the host
     paths = []
-    for name in only or list(FMUS):
+    for name in only or fmus_for(model):
         path = build_one(name, Path(out), text, keep_stage)
         if check:
             problems = validate(path)

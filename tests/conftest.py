@@ -16,13 +16,14 @@ import pytest
 REPO = Path(__file__).resolve().parents[1]
 
 
-def _built_fmus() -> Path:
+def _built_fmus(model="tc-ffrb") -> Path:
     sys.path.insert(0, str(REPO))
     import build_fmu
 
-    dest = Path(tempfile.gettempdir()) / f"turbobearing-test-fmus-{build_fmu.code_tag()}"
-    if not all((dest / f"{n}.fmu").is_file() for n in build_fmu.FMUS):
-        build_fmu.build_all(dest, check=False)
+    suffix = "" if model == "tc-ffrb" else f"-{model}"
+    dest = Path(tempfile.gettempdir()) / f"turbobearing-test-fmus-{build_fmu.code_tag()}{suffix}"
+    if not all((dest / f"{n}.fmu").is_file() for n in build_fmu.fmus_for(model)):
+        build_fmu.build_all(dest, model=model, check=False)
     return dest
 
 
@@ -32,6 +33,14 @@ def fmus() -> Path:
     pytest.importorskip("pythonfmu")
     pytest.importorskip("fmpy")
     return _built_fmus()
+
+
+@pytest.fixture(scope="session")
+def fmus_tc_ball() -> Path:
+    """Folder with the FMUs (BeamRotor, BallBearingSFD, TurbochargerSystem) of the tc-ball model."""
+    pytest.importorskip("pythonfmu")
+    pytest.importorskip("fmpy")
+    return _built_fmus("tc-ball")
 
 
 class Fmi2Instance:

@@ -93,16 +93,12 @@ def test_pair_carries_the_thrust_and_the_compressor_bearing_is_unloaded(tc_ball,
     axial = {}
     for rpm in (0.0, 10000.0, 15000.0, 25000.0, 37000.0, 50000.0):
         w = rpm * RPM
-        outs = [b.outputs(b.initial_state(w), kinematics((0.0, 0.0, 0.0, 0.0), w)) for b in pair]
+        outs = [b.outputs(b.initial_state(), kinematics((0.0, 0.0, 0.0, 0.0), w)) for b in pair]
         # the balls' axial forces on the shaft balance the rotor's thrust (seed 004 Table 1 spline): at the
         # tables' knots exactly, between them within the spline's error
         assert -sum(o["axial.force"] for o in outs) == pytest.approx(float(thrust(w)), rel=0.015)
         assert outs[0]["thrust"] == pytest.approx(float(thrust(w)), rel=1e-12)
         axial[rpm] = [abs(o["axial.force"]) for o in outs]
-        # each centred bearing starts at its share: the axial relaxation (force error × rate) at rest
-        for b, o in zip(pair, outs):
-            ds = b.evaluate(b.initial_state(w), kinematics((0.0, 0.0, 0.0, 0.0), w))[0]
-            assert abs(ds[B.S_DA] / b.params[B.P_AX_RATE]) < 0.015 * abs(o["axial.force"]) + 0.1
     # standstill: each bearing its 50 N preload plus/minus its share of the 100 N thrust
     assert axial[0.0][0] - axial[0.0][1] == pytest.approx(100.0, rel=1e-6)
     # the thrust takes most of the compressor-side bearing's preload (seed 004: it runs nearly loose)...
@@ -152,8 +148,6 @@ def test_steady_state_carries_the_load_and_seats_the_cartridge(pair):
     ss = B.steady_state(b, (0.0, -30.0), 30000 * RPM)
     o = ss.outputs()
     assert o["force.y"] == pytest.approx(30.0, rel=1e-6) and abs(o["force.x"]) < 1e-5
-    # the ball set at its axial share (the axial relaxation at rest)
-    assert abs(b.evaluate(ss.state, ss.kinematics)[0][B.S_DA] / b.params[B.P_AX_RATE]) < 1e-5
     # no static squeeze-film force: the cartridge rests on the damper's asperities, flagged
     assert o["damper.contact"] == 1.0 and o["damper.eps"] > 0.99 and ss.state[B.S_Y] < 0.0
 

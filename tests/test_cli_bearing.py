@@ -46,5 +46,25 @@ def test_bearing_command_json():
 def test_bearing_command_errors():
     r = cli("bearing", "tc-ffrb", "--speed", "0")
     assert r.returncode == 2 and "--speed 0.0 must be > 0 rpm" in r.stderr
+    r = cli("bearing", "jeffcott-ffrb", "--speed", "30000", "--film", "bogus")
+    assert r.returncode == 2 and "bogus" in r.stderr
+
+
+def test_bearing_command_ball_bearings():
+    # tc-ball at 30 krpm: the thrust (200 N) on the turbine-side bearing, the compressor side nearly
+    # unloaded by it; the balls' Hertz pressures, EHL films and slide-to-roll ratios; cartridges seated
+    r = cli("bearing", "tc-ball", "--speed", "30000", "--json")
+    assert r.returncode == 0, r.stderr
+    d = json.loads(r.stdout)
+    t, c = d["bearings"]["turbine"], d["bearings"]["compressor"]
+    assert t["kind"] == c["kind"] == "ball_sfd"
+    assert t["thrust_N"] == pytest.approx(200.0, rel=1e-6)
+    assert t["axial_force_N"] + c["axial_force_N"] == pytest.approx(-200.0, rel=0.02)
+    assert t["ball_load_N_inner"] > c["ball_load_N_inner"]
+    for b in (t, c):
+        assert b["ball_load_N_outer"] > b["ball_load_N_inner"]  # centrifugal force on the outer race
+        assert 0.3 < b["p_max_GPa_inner"] < 3.5 and 0.1 < b["h_min_um_inner"] < 10.0 and 0.0 < b["srr_inner"] < 0.2
+        assert b["damper_contact"] == 1.0 and b["cartridge_eccentricity"] > 0.9
+        assert len(b["balls"]["inner"]["load_N"]) == 10
     r = cli("bearing", "tc-ball", "--speed", "30000")
-    assert r.returncode == 2 and "no floating-ring bearings" in r.stderr
+    assert r.returncode == 0 and "p_max_GPa_inner" in r.stdout and "ball-bearing operating points" in r.stdout

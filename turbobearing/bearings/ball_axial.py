@@ -70,8 +70,5 @@ def set_axial_tables(bearings, thrust=None, speed_max=None) -> None:
     d0 = [b.preload_displacement() for b in bearings]
     shifts = np.array([shaft_shift(bearings, w, t, d0) for w, t in zip(speeds, loads)])
     for b, d in zip(bearings, d0):
-        da = d + b.spec.thrust_direction * shifts
-        force = [b.axial_force(x, w) for x, w in zip(da, speeds)]
-        b.set_axial_tables(SpeedTable(tuple(speeds), tuple(da), "axial").pack(),
-                           SpeedTable(tuple(speeds), tuple(force), "axial force").pack())
+        b.set_axial_table(SpeedTable(tuple(speeds), tuple(d + b.spec.thrust_direction * shifts), "axial").pack())
         b.set_thrust_table(table.pack() if table is not None else constant_table(0.0))

@@ -25,7 +25,8 @@ and the cage angle. Per evaluation:
   groove (R_d = 2 r_b r_g/(r_b + r_g) the radius of the deformed contact, + inner, − outer race);
 * tribology per contact: Hertz a, b, p_max; Hamrock–Dowson h_c, h_min at the rolling speed; Λ = h_min/σ;
   friction power μ Q ((3/8) a Ē |ω_s| + u ξ/5) (spin moment (3/8) μ Q a Ē, Heathcote slip's pressure-
-  weighted mean u ξ/5); flash temperature of seed 004 Eq. 2 with the power-equivalent sliding speed;
+  weighted mean u ξ/5); flash temperature: the inlet oil temperature plus the rise of seed 004 Eq. 2 with
+  the power-equivalent sliding speed. An unloaded contact reports zeros and the inlet temperature;
 * the cartridge: m_c r̈ = Σ (ball forces on the outer race) + F_damper − m_c g ŷ, with the damper a film
   of ``turbobearing.film`` at w_in = w_out = 0 (asperity contact and its flag at the wall);
 * the friction power P is paid by the shaft: friction torque −P/Ω on the journal, +P/Ω on the housing
@@ -57,20 +58,19 @@ from turbobearing.speed_table import constant_table, speed_table_value
  P_R_I, P_R_O, P_RX_I, P_RX_O, P_EEFF, P_FC_I, P_FM_I, P_FC_O, P_FM_O, P_XI_I, P_XI_O, P_SIGMA, P_MU_T,
  P_K_S, P_RHOC_S, P_K_OIL, P_MBALL, P_DIR, P_MASS, P_G, P_DD, P_DL, P_DC, P_DMU, P_PS, P_DMODEL,
  P_DOFF, P_DLEN, P_AXOFF, P_AXLEN, P_THOFF, P_THLEN, P_STOP_K, P_STOP_KE, P_STOP_EB, P_STOP_R,
- P_STOP_E, P_PERBALL, P_FAOFF, P_FALEN, P_AX_RATE) = range(55)
-N_HEAD = 55
-AXIAL_TIME_CONSTANT = 5e-4  # s: the shaft's axial relaxation to its force balance (module docstring)
+ P_STOP_E, P_PERBALL, P_T_OIL) = range(53)
+N_HEAD = 53
 AXIAL_TABLE_LEN = 1 + 65 + 4 * 64  # room for a spline of up to 65 knots (the axial tables)
 
 # --- states ---------------------------------------------------------------------------------------
-S_X, S_Y, S_VX, S_VY, S_CAGE, S_DA = range(6)
-STATE_NAMES = ("cartridge.x", "cartridge.y", "cartridge.vx", "cartridge.vy", "cage.angle", "axial.displacement")
-STATE_UNITS = ("m", "m", "m/s", "m/s", "rad", "m")
+S_X, S_Y, S_VX, S_VY, S_CAGE = range(5)
+STATE_NAMES = ("cartridge.x", "cartridge.y", "cartridge.vx", "cartridge.vy", "cage.angle")
+STATE_UNITS = ("m", "m", "m/s", "m/s", "rad")
 
 # --- diagnostics (after the N_FORCE force outputs) ------------------------------------------------
 RACE_QUANTITIES = (
     ("load", "N"), ("p_max", "Pa"), ("h_central", "m"), ("h_min", "m"), ("lambda", "-"), ("srr", "-"),
-    ("temperature_rise", "K"), ("friction_power", "W"), ("contact_angle", "rad"),
+    ("flash_temperature", "K"), ("friction_power", "W"), ("contact_angle", "rad"),
 )
 N_RQ = len(RACE_QUANTITIES)
 (RQ_LOAD, RQ_PMAX, RQ_HC, RQ_HMIN, RQ_LAMBDA, RQ_SRR, RQ_DT, RQ_POWER, RQ_ANGLE) = range(N_RQ)
@@ -255,7 +255,7 @@ def _race(p, race, q, a, b, pmax, u, w_spin, xi, con):
     con[RQ_HMIN] = hm
     con[RQ_LAMBDA] = hm / p[P_SIGMA]
     con[RQ_SRR] = (abs(w_spin) * a + heath) / u if u > 0.0 else 0.0
-    con[RQ_DT] = flash_temperature(mu, q, a, b, u, slide, hc, p[P_K_S], p[P_RHOC_S], p[P_K_OIL])
+    con[RQ_DT] = p[P_T_OIL] + flash_temperature(mu, q, a, b, u, slide, hc, p[P_K_S], p[P_RHOC_S], p[P_K_OIL])
     con[RQ_POWER] = power
     return power, hc
 
@@ -287,7 +287,7 @@ def ball_sfd_kernel(p, ws, state, kin, dstate, out):
     ey = kin[KIN_JY] - state[S_Y]
     evx = kin[KIN_JVX] - state[S_VX]
     evy = kin[KIN_JVY] - state[S_VY]
-    da = state[S_DA]
+    da = speed_table_value(p[int(p[P_AXOFF]):int(p[P_AXOFF]) + int(p[P_AXLEN])], wa)
     a1 = p[P_A1] + da
     # nominal cage speed (free contact angle) for the centrifugal force
     wc0 = 0.5 * wa * (1.0 - d * p[P_COS0] / dm)
@@ -296,6 +296,12 @@ def ball_sfd_kernel(p, ws, state, kin, dstate, out):
 
     for i in range(N_FORCE, out.size):
         out[i] = 0.0
+    out[D_RACE_I + RQ_DT] = p[P_T_OIL]  # no contact: the oil at its inlet temperature
+    out[D_RACE_O + RQ_DT] = p[P_T_OIL]
+    if per_ball:
+        for j in range(z):
+            out[D_BALLS + 2 * N_RQ * j + RQ_DT] = p[P_T_OIL]
+            out[D_BALLS + 2 * N_RQ * j + N_RQ + RQ_DT] = p[P_T_OIL]
     fx = 0.0
     fy = 0.0
     fz = 0.0
@@ -376,9 +382,6 @@ def ball_sfd_kernel(p, ws, state, kin, dstate, out):
     dstate[S_VY] = (cfy + ff[fo.FY]) / m - p[P_G]
     wc = wc_sum / q_sum if q_sum > 0.0 else wc0
     dstate[S_CAGE] = wc if w >= 0.0 else -wc
-    # the shaft's axial shift relaxes to the force balance: this bearing's share of thrust and preload
-    f_share = speed_table_value(p[int(p[P_FAOFF]):int(p[P_FAOFF]) + int(p[P_FALEN])], wa)
-    dstate[S_DA] = (f_share + fz) * p[P_AX_RATE]
 
     torque = power / wa if wa > 0.0 else 0.0
     out[OUT_FX] = fx
@@ -469,6 +472,7 @@ class BallSFDBearing(Bearing):
         t_oil = spec.supply_temperature if ehl.temperature is None else ehl.temperature
         eta = float(spec.oil.dynamic_viscosity(t_oil))
         head = np.zeros(N_HEAD)
+        head[P_T_OIL] = t_oil
         big_a = spec.conformity_distance
         head[[P_Z, P_D, P_DM]] = spec.ball_count, d, dm
         head[P_RGI] = (spec.inner_curvature - 0.5) * d
@@ -496,21 +500,14 @@ class BallSFDBearing(Bearing):
         head[[P_DOFF, P_DLEN]] = N_HEAD, prm_d.size
         head[[P_AXOFF, P_AXLEN]] = N_HEAD + prm_d.size, 0
         head[[P_THOFF, P_THLEN]] = N_HEAD + prm_d.size + AXIAL_TABLE_LEN, 0
-        head[[P_FAOFF, P_FALEN]] = N_HEAD + prm_d.size + 2 * AXIAL_TABLE_LEN, 0
         stop = ThrustSpec(table=None) if thrust is None else thrust
         e_stop = effective_modulus(stop.contact_modulus, stop.contact_poisson, stop.contact_modulus, stop.contact_poisson)
         k, e_bar, _, r, stiff = hertz_constants(stop.contact_radius, stop.contact_radius, e_stop)
         head[[P_STOP_K, P_STOP_KE, P_STOP_EB, P_STOP_R, P_STOP_E]] = stiff, k, e_bar, r, e_stop
         head[P_PERBALL] = 1.0 if spec.per_ball_outputs else 0.0
-        self.params = np.concatenate([head, prm_d, np.zeros(3 * AXIAL_TABLE_LEN)])
+        self.params = np.concatenate([head, prm_d, np.zeros(2 * AXIAL_TABLE_LEN)])
         self._ws0 = np.concatenate([np.zeros(2 * spec.ball_count), ws_d])
-        d0 = self.preload_displacement()
-        # the axial relaxation rate 1/(k_a τ), k_a the axial stiffness at the preload (at least 10 N)
-        d_ref = self.preload_displacement(max(spec.preload, 10.0))
-        h = 1e-8
-        k_ax = (self.axial_force(d_ref + h) - self.axial_force(d_ref - h)) / (2 * h)
-        self.params[P_AX_RATE] = 1.0 / (k_ax * AXIAL_TIME_CONSTANT)
-        self.set_axial_tables(constant_table(d0), constant_table(self.spec.preload))
+        self.set_axial_table(constant_table(self.preload_displacement()))
         self.set_thrust_table(constant_table(0.0))
 
     # ---------------------------------------------------------------- axial load path
@@ -522,15 +519,13 @@ class BallSFDBearing(Bearing):
         self.params[off:off + packed.size] = packed
         self.params[len_key] = packed.size
 
-    def set_axial_tables(self, displacement, force) -> None:
-        """This bearing's axial load path over shaft speed, packed (``speed_table.pack_spline``): the
-        inner race's axial displacement (m, loading this bearing) of the centred bearing, where the
-        time simulation starts it, and the axial force (N) its balls carry there, which it relaxes to."""
-        self._set_table(P_AXOFF, P_AXLEN, displacement)
-        self._set_table(P_FAOFF, P_FALEN, force)
+    def set_axial_table(self, packed) -> None:
+        """Axial displacement of the inner race (m, loading this bearing) over shaft speed, packed
+        (``speed_table.pack_spline``)."""
+        self._set_table(P_AXOFF, P_AXLEN, packed)
 
-    def axial_start(self, speed) -> float:
-        """Axial displacement (m) at ``speed`` (rad/s) of the centred bearing (the start of a run)."""
+    def axial_displacement(self, speed) -> float:
+        """Axial displacement (m) of the inner race at ``speed`` (rad/s)."""
         p = self.params
         return float(speed_table_value(p[int(p[P_AXOFF]):int(p[P_AXOFF]) + int(p[P_AXLEN])], abs(float(speed))))
 
@@ -566,16 +561,48 @@ class BallSFDBearing(Bearing):
         return self._ws0.copy()
 
     def initial_state(self, shaft_speed=0.0):
-        """Cartridge centred at rest, cage at angle 0, the axial displacement of the centred bearing."""
-        st = np.zeros(len(STATE_NAMES))
-        st[S_DA] = self.axial_start(shaft_speed)
-        return st
+        """Cartridge centred at rest, cage at angle 0."""
+        return np.zeros(len(STATE_NAMES))
 
     def start_state(self, load, speed, housing=(0.0, 0.0)):
         """The steady operating point under ``load`` at ``speed`` (``steady_state``): the ball set deflected
         under the load, the cartridge resting in its damper."""
         ss = steady_state(self, load, speed, housing)
         return ss.state, ss.journal
+
+    def damper_coefficients(self) -> tuple[np.ndarray, np.ndarray]:
+        """(K, C) of the damper film for small motion of the centred cartridge (2×2; a squeeze film has
+        no stiffness of its own)."""
+        from turbobearing.film.dyncoef import dynamic_coefficients
+
+        p = self.params
+        z = self.spec.ball_count
+        model = int(p[P_DMODEL])
+        prm = p[int(p[P_DOFF]):int(p[P_DOFF]) + int(p[P_DLEN])]
+
+        def kernel(*a):
+            film_kernel(model, *a)
+
+        K, C, _ = dynamic_coefficients(kernel, prm, self.workspace()[2 * z:], 0.0, 0.0, D=p[P_DD], L=p[P_DL],
+                                       c=p[P_DC], mu=p[P_DMU], p_s=p[P_PS], dx=1e-3 * p[P_DC])
+        return K, C
+
+    def support_coefficients(self, load, speed, whirl=None) -> tuple[np.ndarray, np.ndarray]:
+        """(K, C) (2×2) of the whole support as the rotor sees it at whirl frequency ``whirl`` (rad/s;
+        default ``speed``, where the critical speeds lie): the ball set, linearised at the steady
+        operating point under ``load`` at ``speed``, in series with the cartridge mass on the damper
+        film (centred), Z = ((K_b + iωC_b)⁻¹ + (−m_c ω² + iωC_d + K_d)⁻¹)⁻¹, K = Re Z, C = Im Z / ω.
+        At ω = 0 the support has no stiffness: the damper carries no static load."""
+        w = float(speed if whirl is None else whirl)
+        ss = steady_state(self, load, speed)
+        kb, cb = self.journal_coefficients(ss.state, ss.kinematics)
+        if w == 0.0:
+            return np.zeros((2, 2)), np.zeros((2, 2))
+        kd, cd = self.damper_coefficients()
+        zb = kb + 1j * w * cb
+        zc = -self.spec.cartridge_mass * w * w * np.eye(2) + 1j * w * cd + kd
+        z = np.linalg.inv(np.linalg.inv(zb) + np.linalg.inv(zc))
+        return z.real, z.imag / w
 
     def coefficient_scales(self, kin):
         return 1e-6, 1e-6 * max(abs(kin[KIN_OMEGA]), 1.0)
@@ -642,21 +669,13 @@ def steady_state(bearing: BallSFDBearing, load, speed, housing=(0.0, 0.0), tol=1
                                     f"under load ({wx:.3g}, {wy:.3g}) N (largest scaled residual {best[1]:.2e})")
         return best[0]
 
-    # ball set: journal displacement in the centred cartridge and the axial shift that keeps this
-    # bearing's axial share (µm unknowns)
-    da0 = state[S_DA]
-
+    # ball set: journal displacement in the centred cartridge (µm unknowns)
     def balls(u):
-        st = state.copy()
-        st[S_DA] = da0 + 1e-6 * u[2]
         kin = kinematics((1e-6 * u[0], 1e-6 * u[1], 0.0, 0.0), speed)
-        ds, out = bearing.evaluate(st, kin, ws)
-        return np.array([(out[OUT_FX] + wx) / f_scale, (out[OUT_FY] + wy) / f_scale,
-                         ds[S_DA] / (bearing.params[P_AX_RATE] * f_scale)])
+        _, out = bearing.evaluate(state, kin, ws)
+        return np.array([(out[OUT_FX] + wx) / f_scale, (out[OUT_FY] + wy) / f_scale])
 
-    u = solve(balls, np.array([0.0, 0.0, 0.0]), "ball-set deflection")
-    e = 1e-6 * u[:2]
-    state[S_DA] = da0 + 1e-6 * u[2]
+    e = 1e-6 * solve(balls, np.array([0.0, 0.0]), "ball-set deflection")
     # cartridge in the damper under load + weight, the journal carried along (ball forces as above)
     c = spec.damper.clearance
     m_g = spec.cartridge_mass * bearing.params[P_G]

@@ -36,7 +36,7 @@ BALL_RACE_FIELDS = (
     ("srr", "srr", 1.0, "-"),
     ("contact_angle_deg", "contact_angle", 180.0 / 3.141592653589793, "°"),
     ("ball_load_N", "load", 1.0, "N"),
-    ("temperature_rise_K", "temperature_rise", 1.0, "K"),
+    ("flash_temperature_C", "flash_temperature", None, "°C"),
     ("loaded_balls", "loaded_balls", 1.0, "-"),
 )
 BALL_FIELDS = tuple((f"{key}_{race}", f"{race}.{name}", f, u) for race in ("inner", "outer")
@@ -111,7 +111,7 @@ def _ball_point(b, load, speed, coefficients):
 
     ss = steady_state(b, load, speed)
     out = ss.outputs()
-    row = {key: out[name] * factor for key, name, factor, _ in BALL_FIELDS}
+    row = {key: kelvin_to_celsius(out[name]) if factor is None else out[name] * factor for key, name, factor, _ in BALL_FIELDS}
     row["balls"] = {race: {key: [out[f"ball{j}.{race}.{name}"] * f for j in range(b.spec.ball_count)]
                            for key, name, f in PER_BALL} for race in ("inner", "outer")}
     if coefficients:

@@ -12,7 +12,7 @@ from turbobearing.cli.common import add_model_argument
 from turbobearing.cosim.system import METHODS
 from turbobearing.errors import ParameterError, check_range
 
-FMUS = ("BeamRotor.fmu", "FloatingRingBearing.fmu", "TurbochargerSystem.fmu")
+CORE_FMUS = ("BeamRotor.fmu", "TurbochargerSystem.fmu")  # and the bearing FMU of each kind (model_system.BEARING_FMUS)
 
 
 def register(subparsers) -> None:
@@ -33,7 +33,7 @@ def register(subparsers) -> None:
     p.add_argument("--step", type=float, default=None,
                    help="communication step in s (default 5e-6: the step at which the interface coupling follows the "
                    "monolithic run-up through its whirl regimes; with --whole 1e-4)")
-    p.add_argument("--fmus", default=None, help="folder holding BeamRotor.fmu and FloatingRingBearing.fmu built for MODEL")
+    p.add_argument("--fmus", default=None, help="folder holding BeamRotor.fmu and the bearing FMUs built for MODEL")
     p.add_argument("--inprocess", action="store_true", help="call the FMUs' components directly (no FMI calls; faster)")
     p.add_argument("--whole", action="store_true",
                    help="co-simulate TurbochargerSystem.fmu, the whole model as one FMU, instead of the rotor and "
@@ -55,7 +55,9 @@ def _build(model_arg: str, dest: Path) -> None:
 
 
 def _check_fmus(fmu_dir: Path, model) -> None:
-    for name in FMUS:
+    from turbobearing.cosim.model_system import BEARING_FMUS
+
+    for name in CORE_FMUS + tuple(sorted({BEARING_FMUS[b.kind] for b in model.bearings if b.kind in BEARING_FMUS})):
         f = fmu_dir / name
         if not f.is_file():
             raise ParameterError(f"--fmus {fmu_dir}: {name} is missing (build it: python build_fmu.py --out {fmu_dir})")
@@ -141,9 +143,10 @@ def _figures(out: Path, rec, model) -> None:
         ax[0].plot(t, rec[f"outputs/{p.name}/x"] * 1e6, lw=0.5, label=f"{p.name} x")
     ax[0].set_ylabel("displacement (µm)")
     ax[0].legend(loc="upper right", fontsize=8)
-    for b in model.bearings:
-        ax[1].plot(t, rec[f"bearings/{b.name}/ring.speed_ratio"], label=b.name)
-    ax[1].set_ylabel("ring speed ratio")
+    for b in model.bearings:  # floating rings: their speed ratio; ball bearings: the cage's
+        q = "cage.speed_ratio" if b.kind == "ball_sfd" else "ring.speed_ratio"
+        ax[1].plot(t, rec[f"bearings/{b.name}/{q}"], label=f"{b.name} {q}")
+    ax[1].set_ylabel("ring / cage speed ratio")
     ax[1].legend(fontsize=8)
     ax[2].plot(t, rpm / 1000.0)
     ax[2].set_ylabel("speed (krpm)")

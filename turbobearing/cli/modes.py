@@ -30,14 +30,17 @@ def register(sub):
 
 
 def _setup(args):
+    """(model, rotor, supports): supports a list, or for ball bearings a function of speed (their
+    linearisation at each speed's operating point, ``model.supports.speed_supports``)."""
     from turbobearing.model.loader import load_model
-    from turbobearing.model.supports import linear_supports
+    from turbobearing.model.supports import linear_supports, speed_supports
     from turbobearing.rotor import build_rotor
 
     model = load_model(args.model)
     rotor = build_rotor(model.rotor)
-    supports = [] if args.free else linear_supports(model)
-    return model, rotor, supports
+    if args.free:
+        return model, rotor, []
+    return model, rotor, speed_supports(model) or linear_supports(model)
 
 
 def modes_table(model, rotor, supports, speeds_rpm, free, count):
@@ -46,7 +49,8 @@ def modes_table(model, rotor, supports, speeds_rpm, free, count):
 
     if count < 1:
         raise ParameterError(f"--count {count} must be >= 1")
-    return [(s, modal_analysis(rotor, s * RPM, supports, free=free, n_modes=count).modes) for s in speeds_rpm]
+    return [(s, modal_analysis(rotor, s * RPM, supports(s * RPM) if callable(supports) else supports, free=free,
+                               n_modes=count).modes) for s in speeds_rpm]
 
 
 def run_modes(args):

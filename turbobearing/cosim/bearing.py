@@ -26,7 +26,7 @@ import tomllib
 
 import numpy as np
 
-from turbobearing.bearings.factory import build_bearing
+from turbobearing.bearings.factory import build_bearings
 from turbobearing.bearings.interface import KIN_NAMES, N_KIN
 from turbobearing.bearings.linearisation import journal_coefficients
 from turbobearing.cosim.stepping import advance
@@ -76,7 +76,7 @@ class BearingComponent(Component):
         self.model_params = mp.bearing_parameters(data, self.bearing_index)
         model = parse_model(model_source, "<embedded model>")
         spec = model.bearings[self.bearing_index]
-        proto = build_bearing(spec, model.gravity)  # names and units of outputs and states only
+        proto = build_bearings(model)[self.bearing_index]  # names and units of outputs and states only
         for p in self.model_params:
             self.add(Var(p.name, "parameter", p.unit, p.description, p.start))
         self._declare_extra_parameters(model)
@@ -120,7 +120,7 @@ class BearingComponent(Component):
         text = mp.model_text(self.source, self.model_params, values, self.bearing_index)
         model = parse_model(text, "bearing parameters")
         self.model = model
-        self.bearing = build_bearing(model.bearings[self.bearing_index], model.gravity)
+        self.bearing = build_bearings(model)[self.bearing_index]  # with its model's axial load path (ball bearings)
         b = self.bearing
         profile = SpeedProfile.constant(0.0, 1.0)  # prescribed drive; the speed is set every step
         self.S, soff, ooff = pack_system(None, [b], [], profile, 0.0, model.gravity)
@@ -296,6 +296,42 @@ class FloatingRingComponent(BearingComponent):
                 f"ring outside the outer clearance (eccentricity ratio {e_o:.4g} >= 1)")
 
 
+class BallSFDComponent(BearingComponent):
+    """Angular-contact ball bearing in a squeeze-film-damped cartridge (``kind = "ball_sfd"``); the axial
+    load path (preload, the model's thrust shared with the other ball bearings) comes from the embedded
+    model file."""
+
+    kind = "ball_sfd"
+
+    def _declare_extra_parameters(self, model) -> None:
+        self.add(Var("init.steady", "parameter", "1",
+                     "1: start at the steady operating point under init.load (ball set deflected, axial share, "
+                     "cartridge seated in the damper); 0: cartridge centred, journal on its axis",
+                     1.0, type="Integer", lo=0, hi=1))
+        load = _static_load(model, self.bearing_index)
+        self.add(Var("init.load.x", "parameter", "N", "static load the rotor puts on the journal at the start, x", load[0]))
+        self.add(Var("init.load.y", "parameter", "N", "static load the rotor puts on the journal at the start, y", load[1]))
+
+    def _initial_state(self, kin) -> np.ndarray:
+        speed = float(kin[4])
+        if self.v[self.index["init.steady"]]:
+            load = (self.v[self.index["init.load.x"]], self.v[self.index["init.load.y"]])
+            return self.bearing.start_state(load, speed, housing=(kin[5], kin[6]))[0]
+        return self.bearing.initial_state(speed)
+
+    def _geometry_check(self, kin) -> None:
+        # the inner race may not move so far in the cartridge that the balls leave the grooves
+        self._outputs_at(kin)
+        from turbobearing.bearings.ball_sfd import S_X, S_Y
+
+        limit = self.bearing.spec.conformity_distance * np.cos(self.bearing.spec.contact_angle)
+        e = float(np.hypot(kin[0] - self.y[2 + S_X], kin[1] - self.y[2 + S_Y]))
+        if not e < limit:
+            raise CosimInputError(
+                f"bearing: inputs journal.x = {kin[0]:.6g} m, journal.y = {kin[1]:.6g} m put the inner race "
+                f"{e * 1e6:.4g} µm off the cartridge axis, beyond the {limit * 1e6:.4g} µm at which the balls leave their grooves")
+
+
 def _static_load(model, index) -> tuple[float, float]:
     """Static load on bearing ``index`` from the rotor's weight (start value of init.load)."""
     from turbobearing.system.assembly import AssembledSystem
@@ -306,4 +342,4 @@ def _static_load(model, index) -> tuple[float, float]:
         return (0.0, 0.0)
 
 
-BEARING_COMPONENTS = {"floating_ring": FloatingRingComponent}
+BEARING_COMPONENTS = {"floating_ring": FloatingRingComponent, "ball_sfd": BallSFDComponent}

@@ -17,7 +17,7 @@ from turbobearing.cosim.system import System
 from turbobearing.errors import ParameterError
 from turbobearing.system.assembly import AssembledSystem
 
-BEARING_FMUS = {"floating_ring": "FloatingRingBearing.fmu"}
+BEARING_FMUS = {"floating_ring": "FloatingRingBearing.fmu", "ball_sfd": "BallBearingSFD.fmu"}
 ROTOR_FMU = "BeamRotor.fmu"
 JOURNAL = ("journal.x", "journal.y", "journal.vx", "journal.vy")
 COEFS = ("stiffness.xx", "stiffness.xy", "stiffness.yx", "stiffness.yy",

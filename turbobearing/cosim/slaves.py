@@ -192,11 +192,11 @@ class FmuSlave:
 
 
 def _component_classes():
-    from turbobearing.cosim.bearing import FloatingRingComponent
+    from turbobearing.cosim.bearing import BallSFDComponent, FloatingRingComponent
     from turbobearing.cosim.rotor import RotorComponent
     from turbobearing.cosim.turbocharger import TurbochargerComponent
 
-    return {"FloatingRingBearing": FloatingRingComponent, "BeamRotor": RotorComponent,
+    return {"FloatingRingBearing": FloatingRingComponent, "BallBearingSFD": BallSFDComponent, "BeamRotor": RotorComponent,
             "TurbochargerSystem": TurbochargerComponent}
 
 

@@ -12,15 +12,44 @@ from turbobearing.rotor.components import LinearSupport
 def linear_supports(model: SystemModel) -> list[LinearSupport]:
     """One LinearSupport per bearing: linear bearings as they are, nonlinear ones through the
     ``[bearing.linearized]`` coefficients of the model file."""
-    out = []
-    for b in model.bearings:
-        if isinstance(b, LinearSupport):
-            out.append(b)
-        elif getattr(b, "linearized", None) is not None:
-            out.append(LinearSupport(b.name, b.node, np.array(b.linearized.stiffness), np.array(b.linearized.damping)))
-        else:
-            raise ModelFileError(
-                f"{model.origin}: bearing {b.name!r} ({b.kind}) has no [bearing.linearized] coefficients for "
-                "modal analysis; add them or use --free"
-            )
-    return out
+    return [_stand_in(model, b) for b in model.bearings]
+
+
+def _stand_in(model, b) -> LinearSupport:
+    if isinstance(b, LinearSupport):
+        return b
+    if getattr(b, "linearized", None) is not None:
+        return LinearSupport(b.name, b.node, np.array(b.linearized.stiffness), np.array(b.linearized.damping))
+    raise ModelFileError(f"{model.origin}: bearing {b.name!r} ({b.kind}) has no [bearing.linearized] coefficients for "
+                         "modal analysis; add them or use --free")
+
+
+def speed_supports(model: SystemModel):
+    """A function speed (rad/s) -> LinearSupport per bearing for modal analysis at that speed: ball
+    bearings linearised at their steady operating point under the rotor's weight, the ball set in series
+    with the cartridge on its damper at the synchronous whirl (``BallSFDBearing.support_coefficients``),
+    so that critical speeds follow preload, thrust and speed; the other bearings as ``linear_supports``.
+    None if the model has no ball bearing (its supports do not depend on speed)."""
+    from turbobearing.bearings.factory import build_bearings
+    from turbobearing.bearings.specs import BallSFDSpec
+    from turbobearing.rotor import build_rotor
+    from turbobearing.rotor.statics import bearing_reactions
+
+    if not any(isinstance(b, BallSFDSpec) for b in model.bearings):
+        return None
+    fixed = {b.name: _stand_in(model, b) for b in model.bearings if not isinstance(b, BallSFDSpec)}
+    bearings = build_bearings(model)
+    loads = bearing_reactions(build_rotor(model.rotor), [b.node for b in model.bearings], model.gravity)
+
+    def at(speed):
+        out = []
+        for spec, b, load in zip(model.bearings, bearings, loads):
+            if isinstance(spec, BallSFDSpec):
+                k, c = b.support_coefficients(load, speed)
+                out.append(LinearSupport(spec.name, spec.node, k, c))
+            else:
+                out.append(fixed[spec.name])
+        return out
+
+    return at
+

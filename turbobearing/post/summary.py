@@ -99,6 +99,13 @@ def summarize(res, p2p: dict, sync: dict, sub=None, tribology: dict | None = Non
     per_film("min_h_min_sigma", "h_min_sigma", "min", np.nanmin)
     per_film("max_p_max_MPa", "p_max", "max", np.nanmax)
     per_film("max_temperature_C", "temperature", "max", np.nanmax)
+    # ball bearings: per race (inner, outer); max_p_max_MPa and min_h_min_um above are the Hertz
+    # pressure and the minimum EHL film there
+    per_film("min_h_central_um", "h_central", "min", np.nanmin)
+    per_film("min_lambda", "lambda", "min", np.nanmin)
+    per_film("max_srr", "srr", "max", np.nanmax)
+    per_film("max_flash_temperature_C", "flash_temperature", "max", np.nanmax)
+    per_film("max_ball_load_N", "load", "max", np.nanmax)
     loss, flow, ratio = {}, {}, {}
     t = res.time
     for b in tribology:

@@ -1,9 +1,12 @@
-"""Bearing tribology against speed (seed 000 § 5.2, seed 003 § 4): per window of shaft revolutions the
-mean, minimum and maximum of every floating-ring diagnostic the file holds.
+"""Bearing tribology against speed (seed 000 § 5.2, seed 003 § 4, seed 004 Figure 3): per window of shaft
+revolutions the mean, minimum and maximum of every floating-ring or ball-bearing diagnostic the file holds.
 
 The figures show what each quantity is judged by: eccentricities ε (max; beyond ~0.9 the rigid-film
-picture fails), h_min and h_min/σ (Eq. 25; min: wear), p_max (max), film temperatures (max, °C),
-power loss (mean), ring speed ratio ω_R/Ω (mean, with its min–max band), oil flows (mean).
+picture fails), h_min and h_min/σ (Eq. 25; min: wear), p_max (max: the film pressure of a floating
+ring, the Hertz pressure of a ball-race contact), film temperatures (max, °C), power loss (mean), ring
+speed ratio ω_R/Ω (mean, with its min–max band), oil flows (mean); for ball bearings per race the
+central film h_c and Λ (min), the slide-to-roll ratio and the flash temperature (max), the ball load
+(max), the contact angle (mean with its band), the cage speed ratio and the damper's eccentricity.
 """
 
 from __future__ import annotations
@@ -25,6 +28,11 @@ QUANTITIES = (
     "inner.side_flow", "outer.side_flow", "oil_flow", "inner.clearance", "outer.clearance",
     "inner.supply_pressure", "inner.cavitated_fraction", "outer.cavitated_fraction",
     "inner.contact", "outer.contact", "feed_starved", "friction_torque",
+    # ball bearings (bearings.ball_sfd)
+    "inner.h_central", "outer.h_central", "inner.lambda", "outer.lambda", "inner.srr", "outer.srr",
+    "inner.flash_temperature", "outer.flash_temperature", "inner.load", "outer.load",
+    "inner.contact_angle", "outer.contact_angle", "cage.speed_ratio", "damper.eps", "damper.contact",
+    "axial.force", "balls.power_loss", "damper.power_loss",
 )
 
 # panel -> (quantities, statistic shown, y label)
@@ -37,7 +45,17 @@ PANELS = {
     "power_loss": (("inner.power_loss", "outer.power_loss", "power_loss"), "mean", "power loss (mean)"),
     "ring_speed_ratio": (("ring.speed_ratio",), "mean", "ring speed ratio ω_R/Ω (mean)"),
     "oil_flow": (("inner.side_flow", "outer.side_flow", "oil_flow"), "mean", "oil flow (mean)"),
+    "h_central": (("inner.h_central", "outer.h_central"), "min", "central film h_c (min)"),
+    "lambda": (("inner.lambda", "outer.lambda"), "min", "film parameter Λ (min)"),
+    "srr": (("inner.srr", "outer.srr"), "max", "slide-to-roll ratio (max)"),
+    "flash_temperature": (("inner.flash_temperature", "outer.flash_temperature"), "max", "oil in the contact (max)"),
+    "ball_load": (("inner.load", "outer.load"), "max", "ball load (max)"),
+    "contact_angle": (("inner.contact_angle", "outer.contact_angle"), "mean", "contact angle (mean)"),
+    "cage_speed_ratio": (("cage.speed_ratio",), "mean", "cage speed ratio ω_c/Ω (mean)"),
+    "damper_eps": (("damper.eps",), "max", "damper eccentricity ε (max)"),
+    "ball_power_loss": (("balls.power_loss", "damper.power_loss"), "mean", "power loss (mean)"),
 }
+BANDS = ("ring_speed_ratio", "contact_angle", "cage_speed_ratio")  # drawn with their min–max band
 
 
 @dataclass
@@ -94,7 +112,7 @@ class Tribology:
             sh = shown(self.units[q])
             unit = sh.label
             line, = ax.plot(xs, sh(self.stats[q][stat]), label=q)
-            if panel == "ring_speed_ratio":
+            if panel in BANDS:
                 ax.fill_between(xs, sh(self.stats[q]["min"]), sh(self.stats[q]["max"]), color=line.get_color(), alpha=0.25, lw=0)
         ax.set_ylabel(label + (f" ({unit})" if unit and unit != "-" else ""))
         ax.set_xlabel(xl)

@@ -113,7 +113,8 @@ class CampbellResult:
 def campbell(model, speeds, supports=(), *, free=False, fixed=(), n_modes=6, harmonic=1.0,
              critical_whirl=("forward",), rigid_tol_hz=RIGID_TOL_HZ,
              max_damping_ratio=MAX_DAMPING_RATIO) -> CampbellResult:
-    """Campbell diagram of ``model`` over ``speeds`` (rad/s, ascending) on ``supports``.
+    """Campbell diagram of ``model`` over ``speeds`` (rad/s, ascending) on ``supports`` (a list, or a
+    function speed -> list for supports that depend on speed).
 
     ``n_modes`` branches are tracked (each speed solves for more candidates, so a branch survives crossings);
     ``critical_whirl`` selects which branches give critical speeds ('forward', 'backward', 'none').
@@ -134,7 +135,8 @@ def campbell(model, speeds, supports=(), *, free=False, fixed=(), n_modes=6, har
     prev_shapes = [None] * n_modes
     prev_f = np.full(n_modes, np.nan)
     for i, om in enumerate(speeds):
-        res = modal_analysis(model, om, supports, free=free, fixed=fixed, n_modes=n_cand,
+        sup = supports(om) if callable(supports) else supports
+        res = modal_analysis(model, om, sup, free=free, fixed=fixed, n_modes=n_cand,
                              rigid_tol_hz=rigid_tol_hz, max_damping_ratio=max_damping_ratio)
         cand = res.modes
         if i == 0 or all(s is None for s in prev_shapes):
