@@ -156,11 +156,12 @@ def test_fmu_state_rollback_and_serialisation_are_exact(fmus):
     f.freeInstance()
 
 
-@pytest.mark.parametrize("name", ["FloatingRingBearing", "BeamRotor"])
-def test_fmu_readme_lists_the_variables_as_built(name):
+@pytest.mark.parametrize("name, model", [("FloatingRingBearing", "tc-ffrb"), ("BeamRotor", "tc-ffrb"),
+                                         ("BallBearingSFD", "tc-ball")])
+def test_fmu_readme_lists_the_variables_as_built(name, model):
     # the table is generated (python build_fmu.py --variables NAME); a variable added without it fails here
     import sys
     sys.path.insert(0, str(REPO))
     import build_fmu
     readme = (REPO / "fmu_src" / "README.md").read_text(encoding="utf-8")
-    assert build_fmu.variable_table(name) in readme
+    assert build_fmu.variable_table(name, model) in readme

@@ -55,11 +55,11 @@ from turbobearing.speed_table import constant_table, speed_table_value
 
 # --- packed parameters ----------------------------------------------------------------------------
 (P_Z, P_D, P_DM, P_RGI, P_RGO, P_A1, P_A2, P_COS0, P_K_I, P_K_O, P_KE_I, P_KE_O, P_EB_I, P_EB_O,
- P_R_I, P_R_O, P_RX_I, P_RX_O, P_EEFF, P_FC_I, P_FM_I, P_FC_O, P_FM_O, P_XI_I, P_XI_O, P_SIGMA, P_MU_T,
+ P_R_I, P_R_O, P_EEFF, P_FC_I, P_FM_I, P_FC_O, P_FM_O, P_XI_I, P_XI_O, P_SIGMA, P_MU_T,
  P_K_S, P_RHOC_S, P_K_OIL, P_MBALL, P_DIR, P_MASS, P_G, P_DD, P_DL, P_DC, P_DMU, P_PS, P_DMODEL,
  P_DOFF, P_DLEN, P_AXOFF, P_AXLEN, P_THOFF, P_THLEN, P_STOP_K, P_STOP_KE, P_STOP_EB, P_STOP_R,
- P_STOP_E, P_PERBALL, P_T_OIL) = range(53)
-N_HEAD = 53
+ P_STOP_E, P_PERBALL, P_T_OIL) = range(51)
+N_HEAD = 51
 AXIAL_TABLE_LEN = 1 + 65 + 4 * 64  # room for a spline of up to 65 knots (the axial tables)
 
 # --- states ---------------------------------------------------------------------------------------
@@ -483,7 +483,7 @@ class BallSFDBearing(Bearing):
         head[P_EEFF] = e_eff
         for race, ((rx, ry), f) in enumerate(zip(race_radii(spec), (spec.inner_curvature, spec.outer_curvature))):
             k, e_bar, _, r, stiff = hertz_constants(rx, ry, e_eff)
-            head[[P_K_I + race, P_KE_I + race, P_EB_I + race, P_R_I + race, P_RX_I + race]] = stiff, k, e_bar, r, rx
+            head[[P_K_I + race, P_KE_I + race, P_EB_I + race, P_R_I + race]] = stiff, k, e_bar, r
             head[[P_FC_I + 2 * race, P_FM_I + 2 * race]] = film_constants(rx, film_ellipticity(rx, ry), eta,
                                                                           ehl.pressure_viscosity, e_eff)
             r_b, r_g = 0.5 * d, f * d
@@ -512,9 +512,11 @@ class BallSFDBearing(Bearing):
 
     # ---------------------------------------------------------------- axial load path
     def _set_table(self, off_key, len_key, packed):
+        from turbobearing.errors import ParameterError
+
         packed = np.asarray(packed, dtype=float)
         if packed.size > AXIAL_TABLE_LEN:
-            raise ValueError(f"an axial table of {int(packed[0])} knots exceeds the room for 65")
+            raise ParameterError(f"bearing {self.name!r}: an axial table of {int(packed[0])} speeds exceeds the 65 it has room for")
         off = int(self.params[off_key])
         self.params[off:off + packed.size] = packed
         self.params[len_key] = packed.size
@@ -523,11 +525,6 @@ class BallSFDBearing(Bearing):
         """Axial displacement of the inner race (m, loading this bearing) over shaft speed, packed
         (``speed_table.pack_spline``)."""
         self._set_table(P_AXOFF, P_AXLEN, packed)
-
-    def axial_displacement(self, speed) -> float:
-        """Axial displacement (m) of the inner race at ``speed`` (rad/s)."""
-        p = self.params
-        return float(speed_table_value(p[int(p[P_AXOFF]):int(p[P_AXOFF]) + int(p[P_AXLEN])], abs(float(speed))))
 
     def set_thrust_table(self, packed) -> None:
         """The rotor's axial thrust over speed (N, +z), packed; reported and carried by the cartridge stop."""

@@ -79,6 +79,11 @@ class BearingComponent(Component):
         proto = build_bearings(model)[self.bearing_index]  # names and units of outputs and states only
         for p in self.model_params:
             self.add(Var(p.name, "parameter", p.unit, p.description, p.start))
+        self.n_bearings = len(data["bearing"])
+        self.add(Var("bearing.index", "parameter", "1",
+                     "which [[bearing]] of the embedded model file this instance is (0-based; the parameters above "
+                     "are that table's keys); default the first of its kind", float(self.bearing_index), type="Integer",
+                     lo=0, hi=self.n_bearings - 1))
         self._declare_extra_parameters(model)
         self.add(Var("solver.rtol", "parameter", "1", "relative tolerance of the bearing's internal integration",
                      1e-4, lo=1e-10, hi=1e-1))
@@ -115,7 +120,26 @@ class BearingComponent(Component):
         """Kind-specific parameters (initial conditions)."""
 
     # ------------------------------------------------------------------ initialisation
+    def _select_bearing(self) -> None:
+        """Point the parameters at the [[bearing]] table ``bearing.index`` names (a model's bearings of one
+        kind share one FMU; the structural entries of its own table, e.g. a ball bearing's thrust
+        direction, and its partner in the axial load path then come from the right table)."""
+        idx = int(self.v[self.index["bearing.index"]])
+        if idx == self.bearing_index:
+            return
+        data = tomllib.loads(self.source)
+        kind = data["bearing"][idx].get("kind")
+        if kind != self.kind:
+            raise CosimInputError(f"parameter bearing.index = {idx} names a bearing of kind {kind!r}, not {self.kind!r}")
+        params = mp.bearing_parameters(data, idx)
+        if [p.name for p in params] != [p.name for p in self.model_params]:
+            raise CosimInputError(f"parameter bearing.index = {idx}: that bearing's table has other keys than the "
+                                  f"FMU's parameters (those of bearing {self.bearing_index})")
+        self.bearing_index = idx
+        self.model_params = params
+
     def _initialize(self) -> None:
+        self._select_bearing()
         values = {p.name: self.v[self.index[p.name]] for p in self.model_params}
         text = mp.model_text(self.source, self.model_params, values, self.bearing_index)
         model = parse_model(text, "bearing parameters")
@@ -305,8 +329,8 @@ class BallSFDComponent(BearingComponent):
 
     def _declare_extra_parameters(self, model) -> None:
         self.add(Var("init.steady", "parameter", "1",
-                     "1: start at the steady operating point under init.load (ball set deflected, axial share, "
-                     "cartridge seated in the damper); 0: cartridge centred, journal on its axis",
+                     "1: start at the steady operating point under init.load (ball set deflected, cartridge seated "
+                     "in the damper); 0: cartridge centred, journal on its axis",
                      1.0, type="Integer", lo=0, hi=1))
         load = _static_load(model, self.bearing_index)
         self.add(Var("init.load.x", "parameter", "N", "static load the rotor puts on the journal at the start, x", load[0]))

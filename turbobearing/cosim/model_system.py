@@ -38,6 +38,7 @@ def system_for_model(model, fmu_dir, step=1e-5, method="interface", operation=No
             raise ParameterError(f"bearing {b.name!r}: no FMU for bearing kind {b.kind!r} (available: {', '.join(BEARING_FMUS)})")
         start = {p.name: p.start for p in mp.bearing_parameters(data, i)}
         start["init.load.x"], start["init.load.y"] = loads[i]
+        start["bearing.index"] = i
         sysm.add_component(b.name, fmu_dir / BEARING_FMUS[b.kind], **start)
     for b in model.bearings:
         for q in JOURNAL:

@@ -128,6 +128,16 @@ _DESCRIPTIONS = {
     "speed_rpm": "constant speed", "duration_s": "duration of the run-up (speed held after it)",
     "drive_stiffness_Nm_per_rad": "speed controller: torsional stiffness", "drive_damping_Nms_per_rad": "speed controller: torsional damping",
     "offset_mm": "axial offset from the node (rigid extension)",
+    # ball bearings
+    "pitch_diameter_mm": "pitch circle diameter", "contact_angle_deg": "free contact angle",
+    "inner_groove_curvature": "inner groove radius / ball diameter", "outer_groove_curvature": "outer groove radius / ball diameter",
+    "radial_clearance_um": "radial clearance Pd/2", "axial_preload_N": "rigid axial preload at standstill",
+    "inner_raceway_diameter_mm": "inner raceway (groove bottom) diameter", "outer_raceway_diameter_mm": "outer raceway (groove bottom) diameter",
+    "ball_E_GPa": "Young's modulus of the balls", "ball_nu": "Poisson's ratio of the balls", "ball_density_kg_per_m3": "density of the balls",
+    "pressure_viscosity_per_GPa": "pressure-viscosity coefficient", "temperature_C": "oil temperature at the contact inlets",
+    "traction_coefficient": "EHL traction coefficient", "roughness_ball_um": "rms roughness of the balls",
+    "roughness_race_um": "rms roughness of the raceways", "solid_conductivity_W_per_mK": "thermal conductivity of the rings",
+    "solid_density_kg_per_m3": "density of the rings", "solid_heat_capacity_J_per_kgK": "heat capacity of the rings",
 }
 for _k in ("kxx", "kxy", "kyx", "kyy"):
     _DESCRIPTIONS[f"{_k}_N_per_m"] = f"linear stiffness {_k[1:]}"
