@@ -60,7 +60,8 @@ _FORCE_DESC = {
 
 
 class BearingComponent(Component):
-    """Shared adapter of every bearing kind (subclasses: ``kind``, ``_initial_state``, ``_geometry_check``)."""
+    """Shared adapter of every bearing kind (subclasses: ``kind``, the start descriptions ``steady_start`` and
+    ``rest_start``, ``_geometry_check``); the start state is the bearing's ``start_state`` hook."""
 
     kind = ""  # model-file bearing kind this component adapts
     state_attributes = ("y", "h_int", "kin_eval", "state_ready", "start_kin", "work", "h_if", "work_if", "mean")
@@ -116,8 +117,19 @@ class BearingComponent(Component):
         self.state_ready = False
         self.start_kin = None
 
+    # what init.steady = 1 and 0 start from (the parameter's description)
+    steady_start = ""
+    rest_start = ""
+
     def _declare_extra_parameters(self, model) -> None:
-        """Kind-specific parameters (initial conditions)."""
+        """The start parameters: the steady operating point under a static load (``Bearing.start_state``)
+        or the kind's rest state."""
+        self.add(Var("init.steady", "parameter", "1",
+                     f"1: start at the steady operating point under init.load{self.steady_start}; 0: {self.rest_start}",
+                     1.0, type="Integer", lo=0, hi=1))
+        load = _static_load(model, self.bearing_index)
+        self.add(Var("init.load.x", "parameter", "N", "static load the rotor puts on the journal at the start, x", load[0]))
+        self.add(Var("init.load.y", "parameter", "N", "static load the rotor puts on the journal at the start, y", load[1]))
 
     # ------------------------------------------------------------------ initialisation
     def _select_bearing(self) -> None:
@@ -191,7 +203,11 @@ class BearingComponent(Component):
         self.start_kin = kin.copy()
 
     def _initial_state(self, kin) -> np.ndarray:
-        return self.bearing.initial_state()
+        speed = float(kin[4])
+        if self.v[self.index["init.steady"]]:
+            load = (self.v[self.index["init.load.x"]], self.v[self.index["init.load.y"]])
+            return self.bearing.start_state(load, speed, housing=(kin[5], kin[6]))[0]
+        return self.bearing.initial_state(speed)
 
     # ------------------------------------------------------------------ outputs
     def _inputs_changed(self) -> None:
@@ -284,24 +300,8 @@ class FloatingRingComponent(BearingComponent):
     """Full-floating ring bearing (``kind = "floating_ring"``)."""
 
     kind = "floating_ring"
-
-    def _declare_extra_parameters(self, model) -> None:
-        self.add(Var("init.steady", "parameter", "1",
-                     "1: start at the steady operating point under init.load at the initial shaft speed; "
-                     "0: ring centred at the Petroff speed, films at supply temperature",
-                     1.0, type="Integer", lo=0, hi=1))
-        load = _static_load(model, self.bearing_index)
-        self.add(Var("init.load.x", "parameter", "N", "static load the rotor puts on the journal at the start, x", load[0]))
-        self.add(Var("init.load.y", "parameter", "N", "static load the rotor puts on the journal at the start, y", load[1]))
-
-    def _initial_state(self, kin) -> np.ndarray:
-        from turbobearing.bearings.floating_ring import steady_state
-
-        speed = float(kin[4])
-        if self.v[self.index["init.steady"]] and speed > 0.0:
-            load = (self.v[self.index["init.load.x"]], self.v[self.index["init.load.y"]])
-            return steady_state(self.bearing, load, speed, housing=(kin[5], kin[6])).state
-        return self.bearing.initial_state(speed)
+    steady_start = " at the initial shaft speed"
+    rest_start = "ring centred at the Petroff speed, films at supply temperature"
 
     def _geometry_check(self, kin) -> None:
         # inner.eps / outer.eps of the kernel at the given inputs: >= 1 means a body outside its clearance
@@ -326,22 +326,8 @@ class BallSFDComponent(BearingComponent):
     model file."""
 
     kind = "ball_sfd"
-
-    def _declare_extra_parameters(self, model) -> None:
-        self.add(Var("init.steady", "parameter", "1",
-                     "1: start at the steady operating point under init.load (ball set deflected, cartridge seated "
-                     "in the damper); 0: cartridge centred, journal on its axis",
-                     1.0, type="Integer", lo=0, hi=1))
-        load = _static_load(model, self.bearing_index)
-        self.add(Var("init.load.x", "parameter", "N", "static load the rotor puts on the journal at the start, x", load[0]))
-        self.add(Var("init.load.y", "parameter", "N", "static load the rotor puts on the journal at the start, y", load[1]))
-
-    def _initial_state(self, kin) -> np.ndarray:
-        speed = float(kin[4])
-        if self.v[self.index["init.steady"]]:
-            load = (self.v[self.index["init.load.x"]], self.v[self.index["init.load.y"]])
-            return self.bearing.start_state(load, speed, housing=(kin[5], kin[6]))[0]
-        return self.bearing.initial_state(speed)
+    steady_start = " (ball set deflected, cartridge seated in the damper)"
+    rest_start = "cartridge centred, journal on its axis"
 
     def _geometry_check(self, kin) -> None:
         # the inner race may not move so far in the cartridge that the balls leave the grooves
