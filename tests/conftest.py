@@ -15,12 +15,14 @@ import pytest
 REPO = Path(__file__).resolve().parents[1]
 
 
-def _built_fmus() -> Path:
+def _built_fmus(model="tc-ffrb") -> Path:
     from turbobearing.fmu import build
+    from turbobearing.model.loader import load_model
 
-    dest = Path(tempfile.gettempdir()) / f"turbobearing-test-fmus-{build.code_tag()}"
-    if not all((dest / f"{n}.fmu").is_file() for n in ("FloatingRingBearing", "BeamRotor", "TurbochargerSystem")):
-        build.build_all(dest, check=False)
+    suffix = "" if model == "tc-ffrb" else f"-{model}"
+    dest = Path(tempfile.gettempdir()) / f"turbobearing-test-fmus-{build.code_tag()}{suffix}"
+    if not all((dest / f"{n}.fmu").is_file() for n in build.fmus_for(load_model(model))):
+        build.build_all(dest, model=model, check=False)
     return dest
 
 
@@ -30,6 +32,14 @@ def fmus() -> Path:
     pytest.importorskip("pythonfmu")
     pytest.importorskip("fmpy")
     return _built_fmus()
+
+
+@pytest.fixture(scope="session")
+def fmus_tc_ball() -> Path:
+    """Folder with the FMUs (BeamRotor, BallBearingSFD, TurbochargerSystem) of the tc-ball model."""
+    pytest.importorskip("pythonfmu")
+    pytest.importorskip("fmpy")
+    return _built_fmus("tc-ball")
 
 
 class Fmi2Instance:

@@ -156,9 +156,11 @@ def test_fmu_state_rollback_and_serialisation_are_exact(fmus):
     f.freeInstance()
 
 
-@pytest.mark.parametrize("name", ["FloatingRingBearing", "BeamRotor"])
-def test_fmu_readme_lists_the_variables_as_built(name):
-    # the table is generated (turbobearing fmu build --variables NAME); a variable added without it fails here
+@pytest.mark.parametrize("name, model", [("FloatingRingBearing", "tc-ffrb"), ("BeamRotor", "tc-ffrb"),
+                                         ("BallBearingSFD", "tc-ball")])
+def test_fmu_readme_lists_the_variables_as_built(name, model):
+    # the table is generated (turbobearing fmu build --variables NAME --model MODEL); a variable added
+    # without it fails here
     from turbobearing.fmu.build import variable_table
     readme = (REPO / "docs" / "fmus.md").read_text(encoding="utf-8")
-    assert variable_table(name) in readme
+    assert variable_table(name, model) in readme

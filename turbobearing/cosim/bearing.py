@@ -26,7 +26,7 @@ import tomllib
 
 import numpy as np
 
-from turbobearing.bearings.factory import build_bearing
+from turbobearing.bearings.factory import build_bearings
 from turbobearing.bearings.interface import KIN_NAMES, N_KIN, N_KIN_RADIAL
 from turbobearing.bearings.linearisation import journal_coefficients
 from turbobearing.cosim.stepping import advance, max_steps_var
@@ -89,8 +89,9 @@ def output_description(name: str) -> str:
 
 
 class BearingComponent(Component):
-    """Shared adapter of every bearing kind (subclasses: ``kind``, ``fmu_name``, ``_initial_state``,
-    ``_geometry_check``; the kind's FMU class in ``fmu_src/<kind>.py`` names the component)."""
+    """Shared adapter of every bearing kind (subclasses: ``kind``, ``fmu_name``, the start descriptions
+    ``steady_start`` and ``rest_start``, ``_geometry_check``; the kind's FMU class in ``fmu_src/<kind>.py``
+    names the component); the start state is the bearing's ``start_state`` hook."""
 
     kind = ""  # model-file bearing kind this component adapts
     fmu_name = ""  # its FMU's class (and file) name
@@ -107,9 +108,14 @@ class BearingComponent(Component):
         self.model_params = mp.with_ranges(mp.bearing_parameters(data, self.bearing_index), model_source)
         model = parse_model(model_source, "<embedded model>")
         spec = model.bearings[self.bearing_index]
-        proto = build_bearing(spec, model.gravity)  # names and units of outputs and states only
+        proto = build_bearings(model)[self.bearing_index]  # names and units of outputs and states only
         for p in self.model_params:
             self.add(Var.parameter(p))
+        self.n_bearings = len(data["bearing"])
+        self.add(Var("bearing.index", "parameter", "1",
+                     "which [[bearing]] of the embedded model file this instance is (0-based; the parameters above "
+                     "are that table's keys); default the first of its kind", float(self.bearing_index), type="Integer",
+                     lo=0, hi=self.n_bearings - 1))
         self._declare_extra_parameters(model)
         self.add(max_steps_var())
         self.add(Var("solver.rtol", "parameter", "1", "relative tolerance of the bearing's internal integration",
@@ -144,16 +150,46 @@ class BearingComponent(Component):
         self.state_ready = False
         self.start_kin = None
 
+    # what init.steady = 1 and 0 start from (the parameter's description)
+    steady_start = ""
+    rest_start = ""
+
     def _declare_extra_parameters(self, model) -> None:
-        """Kind-specific parameters (initial conditions)."""
+        """The start parameters: the steady operating point under a static load (``Bearing.start_state``)
+        or the kind's rest state."""
+        self.add(Var("init.steady", "parameter", "1",
+                     f"1: start at the steady operating point under init.load{self.steady_start}; 0: {self.rest_start}",
+                     1.0, type="Integer", lo=0, hi=1))
+        load = _static_load(model, self.bearing_index)
+        self.add(Var("init.load.x", "parameter", "N", "static load the rotor puts on the journal at the start, x", load[0]))
+        self.add(Var("init.load.y", "parameter", "N", "static load the rotor puts on the journal at the start, y", load[1]))
 
     # ------------------------------------------------------------------ initialisation
+    def _select_bearing(self) -> None:
+        """Point the parameters at the [[bearing]] table ``bearing.index`` names (a model's bearings of one
+        kind share one FMU; the structural entries of its own table, e.g. a ball bearing's thrust
+        direction, and its partner in the axial load path then come from the right table)."""
+        idx = int(self.v[self.index["bearing.index"]])
+        if idx == self.bearing_index:
+            return
+        data = tomllib.loads(self.source)
+        kind = data["bearing"][idx].get("kind")
+        if kind != self.kind:
+            raise CosimInputError(f"parameter bearing.index = {idx} names a bearing of kind {kind!r}, not {self.kind!r}")
+        params = mp.with_ranges(mp.bearing_parameters(data, idx), self.source)
+        if [p.name for p in params] != [p.name for p in self.model_params]:
+            raise CosimInputError(f"parameter bearing.index = {idx}: that bearing's table has other keys than the "
+                                  f"FMU's parameters (those of bearing {self.bearing_index})")
+        self.bearing_index = idx
+        self.model_params = params
+
     def _initialize(self) -> None:
+        self._select_bearing()
         values = {p.name: self.v[self.index[p.name]] for p in self.model_params}
         text = mp.model_text(self.source, self.model_params, values, self.bearing_index)
         model = parse_model(text, "bearing parameters")
         self.model = model
-        self.bearing = build_bearing(model.bearings[self.bearing_index], model.gravity)
+        self.bearing = build_bearings(model)[self.bearing_index]  # with its model's axial load path (ball bearings)
         b = self.bearing
         profile = SpeedProfile.constant(0.0, 1.0)  # prescribed drive; the speed is set every step
         self.S, soff, ooff = pack_system(None, [b], [], profile, 0.0, model.gravity)
@@ -201,7 +237,11 @@ class BearingComponent(Component):
         self.start_kin = kin.copy()
 
     def _initial_state(self, kin) -> np.ndarray:
-        return self.bearing.initial_state()
+        speed = float(kin[4])
+        if self.v[self.index["init.steady"]]:
+            load = (self.v[self.index["init.load.x"]], self.v[self.index["init.load.y"]])
+            return self.bearing.start_state(load, speed, housing=(kin[5], kin[6]))[0]
+        return self.bearing.initial_state(speed)
 
     # ------------------------------------------------------------------ outputs
     def _inputs_changed(self) -> None:
@@ -295,24 +335,8 @@ class FloatingRingComponent(BearingComponent):
 
     kind = "floating_ring"
     fmu_name = "FloatingRingBearing"
-
-    def _declare_extra_parameters(self, model) -> None:
-        self.add(Var("init.steady", "parameter", "1",
-                     "1: start at the steady operating point under init.load at the initial shaft speed; "
-                     "0: ring centred at the Petroff speed, films at supply temperature",
-                     1.0, type="Integer", lo=0, hi=1))
-        load = _static_load(model, self.bearing_index)
-        self.add(Var("init.load.x", "parameter", "N", "static load the rotor puts on the journal at the start, x", load[0]))
-        self.add(Var("init.load.y", "parameter", "N", "static load the rotor puts on the journal at the start, y", load[1]))
-
-    def _initial_state(self, kin) -> np.ndarray:
-        from turbobearing.bearings.floating_ring import steady_state
-
-        speed = float(kin[4])
-        if self.v[self.index["init.steady"]] and speed > 0.0:
-            load = (self.v[self.index["init.load.x"]], self.v[self.index["init.load.y"]])
-            return steady_state(self.bearing, load, speed, housing=(kin[5], kin[6])).state
-        return self.bearing.initial_state(speed)
+    steady_start = " at the initial shaft speed"
+    rest_start = "ring centred at the Petroff speed, films at supply temperature"
 
     def _geometry_check(self, kin) -> None:
         # inner.eps / outer.eps of the kernel at the given inputs: >= 1 means a body outside its clearance
@@ -331,6 +355,29 @@ class FloatingRingComponent(BearingComponent):
                 f"ring outside the outer clearance (eccentricity ratio {e_o:.4g} >= 1)")
 
 
+class BallSFDComponent(BearingComponent):
+    """Angular-contact ball bearing in a squeeze-film-damped cartridge (``kind = "ball_sfd"``); the axial
+    load path (preload, the model's thrust shared with the other ball bearings) comes from the embedded
+    model file."""
+
+    kind = "ball_sfd"
+    fmu_name = "BallBearingSFD"
+    steady_start = " (ball set deflected, cartridge seated in the damper)"
+    rest_start = "cartridge centred, journal on its axis"
+
+    def _geometry_check(self, kin) -> None:
+        # the inner race may not move so far in the cartridge that the balls leave the grooves
+        self._outputs_at(kin)
+        from turbobearing.bearings.ball_sfd import S_X, S_Y
+
+        limit = self.bearing.spec.conformity_distance * np.cos(self.bearing.spec.contact_angle)
+        e = float(np.hypot(kin[0] - self.y[2 + S_X], kin[1] - self.y[2 + S_Y]))
+        if not e < limit:
+            raise CosimInputError(
+                f"bearing: inputs journal.x = {kin[0]:.6g} m, journal.y = {kin[1]:.6g} m put the inner race "
+                f"{e * 1e6:.4g} µm off the cartridge axis, beyond the {limit * 1e6:.4g} µm at which the balls leave their grooves")
+
+
 def _static_load(model, index) -> tuple[float, float]:
     """Static load on bearing ``index`` from the rotor's weight (start value of init.load)."""
     from turbobearing.system.assembly import AssembledSystem
@@ -342,4 +389,4 @@ def _static_load(model, index) -> tuple[float, float]:
 
 
 #: bearing kind -> component: the one table the FMU names, the builder's list and the master's come from
-BEARING_COMPONENTS = {c.kind: c for c in (FloatingRingComponent,)}
+BEARING_COMPONENTS = {c.kind: c for c in (FloatingRingComponent, BallSFDComponent)}

@@ -385,14 +385,20 @@ def validate(fmu: Path) -> list[str]:
     return validate_fmu(str(fmu))
 
 
+def fmus_for(model) -> list[str]:
+    """The FMUs a parsed MODEL needs: the bearing FMU of each bearing kind it has, the rotor, the whole system."""
+    from turbobearing.cosim.bearing import BEARING_COMPONENTS
+
+    kinds = {b.kind for b in model.bearings}
+    return [c.fmu_name for k, c in BEARING_COMPONENTS.items() if k in kinds] + ["BeamRotor", "TurbochargerSystem"]
+
+
 def build_all(out, model="tc-ffrb", only=None, check=True, keep_stage=False) -> list[Path]:
     from turbobearing.model.loader import parse_model, read_model_text
 
     text, origin = read_model_text(model)
     m = parse_model(text, origin)  # a broken model file fails here, not in the host
-    kinds = {b.kind for b in m.bearings}
-    from turbobearing.cosim.bearing import BEARING_COMPONENTS
-    names = only or [c.fmu_name for k, c in BEARING_COMPONENTS.items() if k in kinds] + ["BeamRotor", "TurbochargerSystem"]
+    names = only or fmus_for(m)
     paths = []
     for name in names:
         path = build_one(name, Path(out), text, origin, keep_stage)
