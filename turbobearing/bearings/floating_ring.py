@@ -346,8 +346,8 @@ class FloatingRingBearing(Bearing):
                 yield (name, p[int(p[io]):int(p[io]) + int(p[il])], ws[int(p[iw]):int(p[iw]) + int(p[iwl])])
 
     def solver_counters(self, ws, reset=False):
-        """``{film: (calls, sweeps, memo hits, near calls, their sweeps, reference refinements)}`` counted by the
-        direct Reynolds films in the bearing workspace ``ws`` (e.g. the bearing's slice of an assembled
+        """``{film: (calls, sweeps, memo hits, near calls solved, their sweeps, reference refinements, near
+        calls scaled)}`` counted by the direct Reynolds films in the bearing workspace ``ws`` (e.g. the bearing's slice of an assembled
         system's workspaces); ``reset`` zeroes them after reading. Calls minus memo hits are the solves
         (``film.direct_flat.solver_counters``)."""
         from turbobearing.film.direct_flat import reset_counters, solver_counters

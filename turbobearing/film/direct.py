@@ -17,8 +17,9 @@ A_VTX/VTY  tilt rates (rad/s)
 A_ALPHA_*  rotation angles of the inner / outer member (rad): where their grooves, holes and maps are
 A_DT       time step for the transient mass-conserving model (s); 0 = quasi-steady
 A_CALLS    calls so far, A_SWEEPS solver sweeps so far, A_HITS calls answered from the memo, A_NEAR
-           calls answered as a near call (below), A_NEAR_SWEEPS their sweeps, A_REFINE reference
-           refinements (counters the kernel increments; for benchmarks)
+           calls solved as near calls (below), A_NEAR_SWEEPS their sweeps, A_REFINE reference
+           refinements, A_SCALED near calls answered along an earlier one's direction (counters the
+           kernel increments; for benchmarks)
 A_MEMO     1 when the memo below holds the inputs and outputs of the last solve (0 after ``commit``)
 =========  ==================================================================================
 
@@ -35,7 +36,9 @@ force itself to far fewer digits.  So a call is solved to ``tol_far`` and become
 unless it is *near* the reference (every input within ``NEAR`` of the reference's, relative to its
 scale: clearance for positions, clearance times surface speed for velocities, ...).  A near call is
 solved to ``tol`` from the reference solution refined to ``tol`` (refined once, at the first near
-call) and answered as the reference's outputs plus the change between the two refined solutions.  The
+call) and answered as the reference's outputs plus the change between the two refined solutions; a
+near call whose input change is a multiple of an earlier near call's (a journal and a ring position
+move an inner film's eccentricity alike) is answered by scaling that call's change, without a solve.  The
 outputs are then one smooth function of the inputs around the reference, with the reference's error
 (of order ``tol_far``) as a constant offset that cancels in every difference quotient.  With
 ``tol_far = tol`` (the default) every call is solved alike.
@@ -74,17 +77,24 @@ from turbobearing.film.thickness import circumferential_groove_rows, film_field,
 N_SETTINGS = F_CONTACT + N_CONTACT
 # aux vector ws[-1]
 (A_TX, A_TY, A_VTX, A_VTY, A_ALPHA_IN, A_ALPHA_OUT, A_DT, A_MOLD_OK, A_CALLS, A_SWEEPS, A_HITS, A_MEMO, A_NEAR,
- A_NEAR_SWEEPS, A_REFINE, A_REF, A_REF_TIGHT) = range(17)
+ A_NEAR_SWEEPS, A_REFINE, A_REF, A_REF_TIGHT, A_FEAT, A_FEAT_AI, A_FEAT_AO, A_FEAT_D, A_FEAT_L, A_NSLOT,
+ A_SCALED) = range(24)
 # key of a call: ex, ey, vex, vey, w_in, w_out, D, L, c, mu, p_s, then aux[A_TX:A_DT + 1]
 (K_EX, K_EY, K_VX, K_VY, K_WI, K_WO, K_D, K_L, K_C, K_MU, K_PS, K_TX, K_TY, K_VTX, K_VTY, K_AI, K_AO,
  K_DT) = range(18)
 N_MEMO_KEY = 18
-A_MEMO_KEY = 17
+A_MEMO_KEY = A_SCALED + 1
 A_MEMO_OUT = A_MEMO_KEY + N_MEMO_KEY
 A_REF_KEY = A_MEMO_OUT + o.N_OUT  # the reference call (see "Two tolerances"): its key,
 A_REF_OUT = A_REF_KEY + N_MEMO_KEY  # its outputs at tol_far
 A_REF_OUT_T = A_REF_OUT + o.N_OUT  # and at tol
-N_AUX = A_REF_OUT_T + o.N_OUT
+# near calls of the present reference: normalised input change and outputs of each (a near call along the
+# direction of an earlier one is answered by scaling that one's change: a journal and a ring position
+# move the inner film's eccentricity alike)
+N_SLOTS = 24
+A_SLOTS = A_REF_OUT_T + o.N_OUT
+SLOT = N_MEMO_KEY + o.N_OUT
+N_AUX = A_SLOTS + N_SLOTS * SLOT
 # workspace tuple positions
 (W_P, W_G, W_MOLD, W_H, W_HT, W_HB, W_MASK, W_AE, W_AN, W_CE, W_TA, W_TB, W_ID, W_RR, W_F, W_AUX, W_SW, W_RB, W_PREF,
  W_GREF) = range(20)
@@ -95,6 +105,9 @@ NEAR = 1e-5
 NEAR_ANGLE = 0.02
 # outputs that are answered as the reference's plus the change (the others: geometry, places, counts)
 _SHIFTED = (o.FX, o.FY, o.T_INNER, o.T_OUTER, o.Q_SIDE, o.Q_IN, o.P_MAX, o.POWER, o.CAV_FRAC, o.F_CONTACT, o.MX, o.MY)
+_DISCRETE = np.zeros(o.N_OUT, dtype=np.bool_)  # outputs not scaled along a direction: places, flags, counts
+_DISCRETE[[o.PHI_PMAX, o.Z_PMAX, o.PHI_HMIN, o.CONTACT, o.N_ITER, o.RESIDUAL]] = True
+PARALLEL = 1e-6  # a near call is along an earlier one's direction when it differs from it by less than this
 
 
 def pack_reynolds(geometry: FilmGeometry, grid: Grid = Grid(), cavitation="reynolds", p_cav=0.0, tol=1e-6,
@@ -202,20 +215,49 @@ def _memo_key(ex, ey, vex, vey, w_in, w_out, D, L, c, mu, p_s, aux, key):
 
 
 @njit(cache=True)
-def _near(key, aux, n_phi):
-    """Is the call ``key`` near the reference call (module docstring)?"""
+def _near(key, aux, n_phi, delta):
+    """Is the call ``key`` near the reference call (module docstring)?  ``delta``: its change from the
+    reference in units of NEAR times each input's scale."""
     r = aux[A_REF_KEY:A_REF_KEY + N_MEMO_KEY]
     c = abs(r[K_C])
     w = abs(r[K_WI]) + abs(r[K_WO]) + math.hypot(r[K_VX], r[K_VY]) / c
     R = 0.5 * abs(r[K_D])
     tilt = c / abs(r[K_L])
+    da = NEAR_ANGLE * TWO_PI / n_phi / NEAR
     scale = (c, c, c * w, c * w, w, w, abs(r[K_D]), abs(r[K_L]), c, abs(r[K_MU]),
-             abs(r[K_PS]) + abs(r[K_MU]) * (R / c) ** 2 * w, tilt, tilt, tilt * w, tilt * w)
-    for k in range(K_AI):
-        if not abs(key[k] - r[k]) <= NEAR * scale[k]:
-            return False
-    da = NEAR_ANGLE * TWO_PI / n_phi
-    return abs(key[K_AI] - r[K_AI]) <= da and abs(key[K_AO] - r[K_AO]) <= da and abs(key[K_DT] - r[K_DT]) <= NEAR * abs(r[K_DT])
+             abs(r[K_PS]) + abs(r[K_MU]) * (R / c) ** 2 * w, tilt, tilt, tilt * w, tilt * w, da, da, abs(r[K_DT]))
+    near = True
+    for k in range(N_MEMO_KEY):
+        d = key[k] - r[k]
+        delta[k] = d / (NEAR * scale[k]) if d != 0.0 else 0.0
+        if not abs(d) <= NEAR * scale[k]:
+            near = False
+    return near
+
+
+@njit(cache=True)
+def _along_slot(delta, aux):
+    """(slot, factor) of an earlier near call of this reference whose change ``delta`` is a multiple of, or
+    (-1, 0)."""
+    big = 0
+    for k in range(N_MEMO_KEY):
+        if abs(delta[k]) > abs(delta[big]):
+            big = k
+    if delta[big] == 0.0:
+        return -1, 0.0
+    for s in range(int(aux[A_NSLOT])):
+        d0 = aux[A_SLOTS + s * SLOT:A_SLOTS + s * SLOT + N_MEMO_KEY]
+        if d0[big] == 0.0:
+            continue
+        lam = delta[big] / d0[big]
+        ok = True
+        for k in range(N_MEMO_KEY):
+            if abs(delta[k] - lam * d0[k]) > PARALLEL * abs(delta[big]):
+                ok = False
+                break
+        if ok:
+            return s, lam
+    return -1, 0.0
 
 
 @njit(cache=True, nogil=True)
@@ -232,9 +274,17 @@ def _solve(key, tol, prm, ws, out):
     eps, cp, sp, eps_dot, eps_psi_dot = line_of_centres(ex, ey, vex, vey, c)
     psi_dot = eps_psi_dot / eps if eps > 1e-6 else 0.0
     omega_f = psi_dot if (model == MODEL_JFO and not transient) else 0.0
+    # the features (holes, grooves, maps) depend on the member angles, D and L only
+    keep = (aux[A_FEAT] == 1.0 and aux[A_FEAT_AI] == key[K_AI] and aux[A_FEAT_AO] == key[K_AO] and aux[A_FEAT_D] == D
+            and aux[A_FEAT_L] == L)
     film_field(ex, ey, vex, vey, key[K_TX], key[K_TY], key[K_VTX], key[K_VTY], c, D, L, key[K_AI],
                key[K_AO], w_in, w_out, omega_f, cos_t, sin_t, zeta, ag, cg, sh, hmap,
-               int(fp[F_MAP_SURF]), H, Ht, mask, F, SW)
+               int(fp[F_MAP_SURF]), H, Ht, mask, F, SW, keep)
+    aux[A_FEAT] = 1.0
+    aux[A_FEAT_AI] = key[K_AI]
+    aux[A_FEAT_AO] = key[K_AO]
+    aux[A_FEAT_D] = D
+    aux[A_FEAT_L] = L
     s_hat = rough[R_SIGMA] / c
     if transient and aux[A_MOLD_OK] == 0.0:
         # no history yet: start from a full film of the present shape
@@ -301,7 +351,19 @@ def reynolds_film(ex, ey, vex, vey, w_in, w_out, D, L, c, mu, p_s, prm, ws, out)
             return
     tol = fp[F_TOL]
     two_tol = fp[F_TOL_FAR] > tol
-    if two_tol and aux[A_REF] == 1.0 and _near(key, aux, P.shape[1]):
+    delta = np.empty(N_MEMO_KEY)
+    if two_tol and aux[A_REF] == 1.0 and _near(key, aux, P.shape[1], delta):
+        s, lam = _along_slot(delta, aux)
+        if s >= 0:
+            sl = A_SLOTS + s * SLOT + N_MEMO_KEY
+            for k in range(o.N_OUT):
+                out[k] = aux[sl + k]
+                if not _DISCRETE[k]:
+                    out[k] = aux[A_REF_OUT + k] + lam * (aux[sl + k] - aux[A_REF_OUT + k])
+            out[o.N_ITER] = 0.0
+            aux[A_SCALED] += 1.0
+            _remember(key, out, aux)
+            return
         if aux[A_REF_TIGHT] == 0.0:
             # refine the reference once, from its own solution
             P[:, :] = PREF
@@ -320,6 +382,11 @@ def reynolds_film(ex, ey, vex, vey, w_in, w_out, D, L, c, mu, p_s, prm, ws, out)
             out[k] += aux[A_REF_OUT + k] - aux[A_REF_OUT_T + k]
         aux[A_NEAR] += 1.0
         aux[A_NEAR_SWEEPS] += out[o.N_ITER]
+        ns = int(aux[A_NSLOT])
+        if ns < N_SLOTS:
+            aux[A_SLOTS + ns * SLOT:A_SLOTS + ns * SLOT + N_MEMO_KEY] = delta
+            aux[A_SLOTS + ns * SLOT + N_MEMO_KEY:A_SLOTS + (ns + 1) * SLOT] = out
+            aux[A_NSLOT] = ns + 1
     else:
         _solve(key, fp[F_TOL_FAR], prm, ws, out)
         if two_tol:
@@ -329,6 +396,13 @@ def reynolds_film(ex, ey, vex, vey, w_in, w_out, D, L, c, mu, p_s, prm, ws, out)
             aux[A_REF_OUT:A_REF_OUT + o.N_OUT] = out
             aux[A_REF] = 1.0
             aux[A_REF_TIGHT] = 0.0
+            aux[A_NSLOT] = 0.0
+    _remember(key, out, aux)
+
+
+@njit(cache=True)
+def _remember(key, out, aux):
+    """The memo: inputs and outputs of this call."""
     for k in range(N_MEMO_KEY):
         aux[A_MEMO_KEY + k] = key[k]
     for k in range(o.N_OUT):

@@ -16,7 +16,7 @@ import numpy as np
 from numba import njit
 
 from turbobearing.film.direct import (
-    A_ALPHA_IN, A_ALPHA_OUT, A_CALLS, A_HITS, A_MEMO, A_NEAR, A_NEAR_SWEEPS, A_REFINE, A_SWEEPS, N_AUX, pack_reynolds, reynolds_film,
+    A_ALPHA_IN, A_ALPHA_OUT, A_CALLS, A_HITS, A_MEMO, A_NEAR, A_NEAR_SWEEPS, A_REFINE, A_SCALED, A_SWEEPS, N_AUX, pack_reynolds, reynolds_film,
 )
 from turbobearing.film.reynolds import rb_scratch_size
 
@@ -106,12 +106,13 @@ def _aux_offset(prm):
     return (_N_FIELDS + 2) * m * n
 
 
-_COUNTERS = (A_CALLS, A_SWEEPS, A_HITS, A_NEAR, A_NEAR_SWEEPS, A_REFINE)
+_COUNTERS = (A_CALLS, A_SWEEPS, A_HITS, A_NEAR, A_NEAR_SWEEPS, A_REFINE, A_SCALED)
 
 
 def solver_counters(prm, ws):
-    """(calls, sweeps, memo hits, near calls, their sweeps, reference refinements) the kernel has counted in
-    this workspace (cumulative; ``reset_counters``; near calls: ``direct``'s "Two tolerances")."""
+    """(calls, sweeps, memo hits, near calls solved, their sweeps, reference refinements, near calls scaled)
+    the kernel has counted in this workspace (cumulative; ``reset_counters``; near calls: ``direct``'s
+    "Two tolerances")."""
     k = _aux_offset(prm)
     return tuple(int(ws[k + a]) for a in _COUNTERS)
 

@@ -76,12 +76,14 @@ def _cell_overlap(theta, dphi, start, arc):
 
 @njit(cache=True)
 def film_field(ex, ey, vex, vey, tx, ty, vtx, vty, c, D, L, alpha_in, alpha_out, w_in, w_out, omega_f,
-               cos_t, sin_t, zeta, ag, cg, sh, hmap, map_surf, H, Ht, mask, F, SW):
+               cos_t, sin_t, zeta, ag, cg, sh, hmap, map_surf, H, Ht, mask, F, SW, keep_features=False):
     """Fill H = h/c, Ht = (dh/dt in the omega_f frame)/c (1/s), the boundary mask and the supply weights
     SW of partly covered hole nodes, all of shape (n_z, n_phi).
 
     ``hmap``: additive thickness (m) in the map member's frame, or an array of shape (0, 0).
     ``F``: scratch array (2, n_z, n_phi) for the feature fields of the inner and outer member (m).
+    ``keep_features``: F, mask and SW still hold the features of the same member angles, D and L (the
+    caller knows), so only the smooth part is evaluated again.
     Returns nothing; mask: 0 free, 1 film end (ambient), 2 supply (p_s); SW in [0, 1), 0 off the holes.
     """
     n_z, n = H.shape
@@ -99,16 +101,36 @@ def film_field(ex, ey, vex, vey, tx, ty, vtx, vty, c, D, L, alpha_in, alpha_out,
             st = sin_t[i]
             H[j, i] = 1.0 - (exz * ct + eyz * st) / c
             Ht[j, i] = (-(vxz * ct + vyz * st) + omega_f * (exz * st - eyz * ct)) / c
-            mask[j, i] = FREE
-            SW[j, i] = 0.0
-        if n_z > 1 and (j == 0 or j == n_z - 1):
-            for i in range(n):
-                mask[j, i] = END
     # recesses that change the gap (maps, grooves that are not supply grooves); none: no feature field
     any_feature = has_map
     for k in range(ag.shape[0]):
         if ag[k, AG_FED] == 0.0:
             any_feature = True
+    if not keep_features:
+        _features(L, alpha_in, alpha_out, zeta, ag, cg, sh, hmap, map_surf, any_feature, has_map, R, mask, F, SW)
+    # features move with their members: dF/dt|frame = (omega_f - w_k) dF/dtheta (central difference)
+    for k in range(2 if any_feature else 0):
+        rate = (omega_f - (w_in if k == 0 else w_out)) / (2.0 * dphi * c)
+        for j in range(n_z):
+            for i in range(n):
+                ie = i + 1 if i < n - 1 else 0
+                iw = i - 1 if i > 0 else n - 1
+                H[j, i] += F[k, j, i] / c
+                Ht[j, i] += rate * (F[k, j, ie] - F[k, j, iw])
+
+
+@njit(cache=True)
+def _features(L, alpha_in, alpha_out, zeta, ag, cg, sh, hmap, map_surf, any_feature, has_map, R, mask, F, SW):
+    """The feature part of ``film_field``: mask, supply weights and the members' recess fields F."""
+    n_z, n = mask.shape
+    dphi = TWO_PI / n
+    for j in range(n_z):
+        for i in range(n):
+            mask[j, i] = FREE
+            SW[j, i] = 0.0
+        if n_z > 1 and (j == 0 or j == n_z - 1):
+            for i in range(n):
+                mask[j, i] = END
     if any_feature:
         for k in range(2):
             for j in range(n_z):
@@ -159,15 +181,6 @@ def film_field(ex, ey, vex, vey, tx, ty, vtx, vty, c, D, L, alpha_in, alpha_out,
                 z = 0.5 * zeta[j]
                 if mask[j, best] != END and (n_z == 1 or ag[k, AG_Z0] - 1e-12 <= z <= ag[k, AG_Z1] + 1e-12):
                     mask[j, best] = SUPPLY
-    # features move with their members: dF/dt|frame = (omega_f - w_k) dF/dtheta (central difference)
-    for k in range(2 if any_feature else 0):
-        rate = (omega_f - (w_in if k == 0 else w_out)) / (2.0 * dphi * c)
-        for j in range(n_z):
-            for i in range(n):
-                ie = i + 1 if i < n - 1 else 0
-                iw = i - 1 if i > 0 else n - 1
-                H[j, i] += F[k, j, i] / c
-                Ht[j, i] += rate * (F[k, j, ie] - F[k, j, iw])
     # circumferential grooves: all nodes whose axial cell is at least half inside the groove
     if n_z > 1:
         rows = np.zeros(n_z, dtype=np.bool_)
