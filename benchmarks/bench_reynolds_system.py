@@ -1,7 +1,7 @@
 """Monolithic simulation with direct Reynolds films: tc-ffrb at constant speed, 121x21 finite-difference
-films solved at every right-hand side (``--film reynolds``).
+films solved at every right-hand side (``--film reynolds``), today's solver against the old path.
 
-    python benchmarks/bench_reynolds_system.py [--revolutions N] [--speed RPM] [--rtol R]
+    python benchmarks/bench_reynolds_system.py [--revolutions N] [--speed RPM] [--rtol R] [--only new|old]
 
 Default: 360 revolutions at 100 krpm (0.216 s). The operating point is seed 003's: constant controller
 speeds (its rotor runs 50-150 krpm; Figure 3c/d is the spectrum at 100 krpm) with at least 0.15 s of
@@ -10,13 +10,15 @@ response kept after the start transient; 360 revolutions at 100 krpm are 0.216 s
 400 Hz gets 85 cycles. The start is the steady operating point of both bearings (films solved by the same
 direct solver).
 
-Prints wall time (after a warm-up that compiles everything), steps, rejections, right-hand-side
-evaluations, Jacobians, LU factorisations, time per step; the direct films' calls, memo hits (calls with
-exactly the inputs of the previous one, answered without solving), solves and SOR sweeps (the kernels
-count them) and the time spent in them, estimated from the cost of one solve and one sweep measured on
-the final state; with fewer than 360 revolutions the 360-revolution wall time extrapolated from the
-revolutions after the first; and two physical sanity values (ring speed ratios, the strongest
-sub-synchronous frequency of the compressor nose over the second half of the run).
+Two runs in one process from the same start: "old", every film call solved to DIRECT_FILM_TOL (the
+solver path before the two tolerances of ``film.direct``), and "new", the films as packed (calls away
+from the reference to DIRECT_FILM_TOL_FAR, the Jacobian's perturbed calls to DIRECT_FILM_TOL, calls
+along an earlier perturbation scaled). Printed side by side: wall and process CPU time (the machine is
+shared: CPU time is the steadier of the two), steps, rejections, right-hand-side evaluations, Jacobians,
+LU factorisations; the films' calls, memo hits, solves far from and near the reference, scaled near calls,
+sweeps (the kernels count them); and the results: ring speed ratios, the strongest sub-synchronous
+frequency and the peak-to-peak of the compressor nose (seed 000 Eq. 24) over the second half of the run.
+With fewer than 360 revolutions the 360-revolution wall time is extrapolated from the chunks after the first.
 """
 
 from __future__ import annotations
@@ -32,8 +34,8 @@ from numba import njit
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), ".."))
 
-from turbobearing.bearings.floating_ring import FloatingRingBearing  # noqa: E402
-from turbobearing.film.direct import F_MAX_ITER, F_TOL  # noqa: E402
+from turbobearing.bearings.floating_ring import DIRECT_FILM_TOL, DIRECT_FILM_TOL_FAR, FloatingRingBearing  # noqa: E402
+from turbobearing.film.direct import F_MAX_ITER, F_TOL, F_TOL_FAR  # noqa: E402
 from turbobearing.film.direct_flat import H_M, H_N, N_HDR, memo_flag_offset  # noqa: E402
 from turbobearing.model.loader import load_model  # noqa: E402
 from turbobearing.speed_profile import SpeedProfile  # noqa: E402
@@ -63,14 +65,13 @@ def film_workspaces(system):
 
 
 def counters(system, reset=False):
-    """(film calls, sweeps, memo hits) summed over all direct films."""
-    calls = sweeps = hits = 0
+    """(film calls, sweeps, memo hits, near calls solved, their sweeps, reference refinements, near calls
+    scaled) summed over all direct films."""
+    tot = np.zeros(7, dtype=np.int64)
     for b, ws in film_workspaces(system):
-        for c, s, h, *_ in b.solver_counters(ws, reset=reset).values():
-            calls += c
-            sweeps += s
-            hits += h
-    return calls, sweeps, hits
+        for c in b.solver_counters(ws, reset=reset).values():
+            tot += np.array(c)
+    return tuple(int(v) for v in tot)
 
 
 def film_offsets(system):
@@ -102,7 +103,7 @@ def solve_costs(system, y, repeats=30):
     The rotor part of the right-hand side (a few µs) is counted with the solves."""
     P = system.S[5]
     offs, fields = film_offsets(system)
-    saved = [(P[o + F_TOL], P[o + F_MAX_ITER]) for o in offs]
+    saved = [(P[o + F_TOL], P[o + F_TOL_FAR], P[o + F_MAX_ITER]) for o in offs]
     WS = system.S[7]
     ws0 = WS.copy()
     dy = np.zeros_like(y)
@@ -111,7 +112,7 @@ def solve_costs(system, y, repeats=30):
     try:
         for n_sweeps in (1, 41):
             for o in offs:
-                P[o + F_TOL] = 1e-300
+                P[o + F_TOL] = P[o + F_TOL_FAR] = 1e-300
                 P[o + F_MAX_ITER] = n_sweeps
             _rhs_loop(y, system.S, dy, bout, 2, fields)
             best = np.inf
@@ -121,8 +122,9 @@ def solve_costs(system, y, repeats=30):
                 best = min(best, (time.perf_counter() - t0) / repeats)
             res[n_sweeps] = best
     finally:
-        for o, (tol, mi) in zip(offs, saved):
+        for o, (tol, far, mi) in zip(offs, saved):
             P[o + F_TOL] = tol
+            P[o + F_TOL_FAR] = far
             P[o + F_MAX_ITER] = mi
         WS[:] = ws0
     per_sweep = (res[41] - res[1]) / (40 * len(offs))
@@ -139,12 +141,57 @@ def strongest_subsynchronous(t, x, y, f_max):
     return float(f[sel][np.argmax(Z[sel])])
 
 
+def nose_p2p(t, x, y):
+    """Seed 000 Eq. 24 over the whole of (t, x, y): 2 sqrt(ex^2 + ey^2), e the half peak-to-peak values."""
+    return 2.0 * math.hypot(0.5 * np.ptp(x), 0.5 * np.ptp(y))
+
+
+def run(system, y0, ws0, duration, rtol, far, label):
+    """One run from (y0, ws0) with the films' far tolerance set to ``far``; a dict of what main prints."""
+    P = system.S[5]
+    offs, _ = film_offsets(system)
+    for o in offs:
+        P[o + F_TOL_FAR] = far
+    system.S[7][:] = ws0
+    counters(system, reset=True)
+    w = system.profile.speed_start
+    rev = 2 * math.pi / w
+    chunks = []
+    t_last = [time.perf_counter()]
+
+    def progress(t, speed):
+        now = time.perf_counter()
+        chunks.append((t, now - t_last[0]))
+        t_last[0] = now
+        print(f"\r  {label}: t = {t * 1e3:7.2f} ms of {duration * 1e3:.2f} ms, wall {sum(c for _, c in chunks):7.1f} s",
+              end="", file=sys.stderr, flush=True)
+
+    # control returns to Python every 10 revolutions (progress line; the integrator starts each chunk
+    # with a fresh Jacobian, ~1 % of the run); the first chunk carries the start transient
+    t0, c0 = time.perf_counter(), time.process_time()
+    r = simulate(system, duration, rtol=rtol, y0=y0, chunk=10 * rev, progress=progress)
+    res = dict(wall=time.perf_counter() - t0, cpu=time.process_time() - c0, stats=r.stats, chunks=chunks)
+    print(file=sys.stderr)
+    res["counts"] = counters(system)
+    res["per_solve"], res["per_sweep"] = solve_costs(system, r.final_state)
+    sel = r.time > 0.5 * duration
+    if sel.sum() > 64:
+        res["ratios"] = [float(np.mean(r[f"bearings/{b.name}/ring.speed_ratio"][sel])) for b in system.bearings]
+        x, y = r["outputs/compressor_nose/x"][sel], r["outputs/compressor_nose/y"][sel]
+        res["f_sub"] = strongest_subsynchronous(r.time[sel], x, y, 0.95 * w / (2 * math.pi))
+        res["p2p"] = nose_p2p(r.time[sel], x, y)
+    for o in offs:
+        P[o + F_TOL_FAR] = DIRECT_FILM_TOL_FAR
+    return res
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--revolutions", type=float, default=360.0, help="revolutions to simulate (default 360)")
     ap.add_argument("--speed", type=float, default=100000.0, help="rotor speed in rpm (default 100000)")
     ap.add_argument("--rtol", type=float, default=1e-4)
     ap.add_argument("--grid", default=None, help="film grid n_phi x n_z (default: the model's, 121x21)")
+    ap.add_argument("--only", choices=("old", "new"), default=None, help="run one of the two paths only")
     a = ap.parse_args(argv)
     if not a.revolutions > 0 or not a.speed > 0:
         ap.error("--revolutions and --speed must be > 0")
@@ -166,61 +213,45 @@ def main(argv=None):
     y0 = system.initial_state()
     t_init = time.perf_counter() - t0
     simulate(system, 2e-5, rtol=a.rtol, y0=y0)  # warm-up: compile or load every kernel
-    counters(system, reset=True)
-    chunk_walls = []
-    t_last = [time.perf_counter()]
-
-    def progress(t, speed):
-        now = time.perf_counter()
-        chunk_walls.append((t, now - t_last[0]))
-        t_last[0] = now
-        print(f"\r  t = {t * 1e3:7.2f} ms of {duration * 1e3:.2f} ms, wall {sum(c for _, c in chunk_walls):7.1f} s",
-              end="", file=sys.stderr, flush=True)
-
-    # control returns to Python every 10 revolutions (progress line; the integrator starts each chunk
-    # with a fresh Jacobian, ~1 % of the run); the first chunk carries the start transient
+    ws0 = system.S[7].copy()
+    paths = [("old", DIRECT_FILM_TOL), ("new", DIRECT_FILM_TOL_FAR)]
+    res = {name: run(system, y0, ws0, duration, a.rtol, far, name) for name, far in paths if a.only in (None, name)}
     rev = 2 * math.pi / w
-    t0 = time.perf_counter()
-    r = simulate(system, duration, rtol=a.rtol, y0=y0, chunk=10 * rev, progress=progress)
-    wall = time.perf_counter() - t0
-    print(file=sys.stderr)
-    st = r.stats
-    calls, sweeps, hits = counters(system)
-    per_solve, per_sweep = solve_costs(system, r.final_state)
-    t_film = (calls - hits) * per_solve + sweeps * per_sweep
-    n = max(st["steps"], 1)
     print(f"tc-ffrb, direct Reynolds films {model.bearings[0].inner.grid[0]}x{model.bearings[0].inner.grid[1]}, "
           f"{a.speed:g} rpm constant ({model.operation.drive} drive), {a.revolutions:g} revolutions = {duration * 1e3:.1f} ms, "
-          f"rtol {a.rtol:g}")
-    print(f"  steady start (incl. compile)  {t_init:8.2f} s")
-    print(f"  wall time                     {wall:8.1f} s   {'(complete)' if st['complete'] else '(INCOMPLETE)'}")
-    print(f"  steps / rejected              {st['steps']} / {st['rejected']}")
-    print(f"  rhs evaluations               {st['rhs_evaluations']}  ({st['rhs_evaluations'] / n:.2f} per step)  "
-          f"jacobians {st['jacobians']}  LU {st['lu_factorisations']}")
-    print(f"  time per step                 {1e3 * wall / n:8.2f} ms   mean h {st['h_mean_s'] * 1e6:.2f} µs "
-          f"(min {st['h_min_s'] * 1e6:.3g}, max {st['h_max_s'] * 1e6:.3g})")
-    print(f"  film calls / memo hits        {calls} / {hits}  (calls with the inputs of the previous one)")
-    print(f"  film solves / sweeps          {calls - hits} / {sweeps}  ({sweeps / max(calls - hits, 1):.1f} sweeps per solve)")
-    print(f"  one solve, one sweep          {per_solve * 1e6:8.1f} µs + {per_sweep * 1e6:.2f} µs per sweep "
-          f"(measured on the final state)")
-    print(f"  time in film solves           {t_film:8.1f} s   ({100 * t_film / wall:.0f} % of the wall time, estimated)")
+          f"rtol {a.rtol:g}; steady start (incl. compile) {t_init:.1f} s")
+    print(f"  old: every film call to {DIRECT_FILM_TOL:g};  new: calls away from the reference to {DIRECT_FILM_TOL_FAR:g}, "
+          f"the Jacobian's near calls to {DIRECT_FILM_TOL:g}")
+    names = list(res)
+
+    def row(label, fn):
+        print(f"  {label:<30s}" + "".join(f"{fn(res[k]):>24s}" for k in names))
+
+    row("", lambda r: next(k for k in names if res[k] is r))
+    row("wall time (s)", lambda r: f"{r['wall']:.1f}" + ("" if r["stats"]["complete"] else " INCOMPLETE"))
+    row("process CPU time (s)", lambda r: f"{r['cpu']:.1f}")
+    row("steps / rejected", lambda r: f"{r['stats']['steps']} / {r['stats']['rejected']}")
+    row("rhs evaluations / Jacobians", lambda r: f"{r['stats']['rhs_evaluations']} / {r['stats']['jacobians']}")
+    row("time per step (ms)", lambda r: f"{1e3 * r['wall'] / max(r['stats']['steps'], 1):.2f}")
+    row("film calls / memo hits", lambda r: f"{r['counts'][0]} / {r['counts'][2]}")
+    row("solves far / near / scaled", lambda r: f"{r['counts'][0] - r['counts'][2] - r['counts'][3] - r['counts'][6]} / "
+        f"{r['counts'][3]} / {r['counts'][6]}")
+    row("sweeps per far / near solve", lambda r: f"{(r['counts'][1] - r['counts'][4]) / max(r['counts'][0] - r['counts'][2] - r['counts'][3] - r['counts'][6], 1):.1f} / "
+        f"{r['counts'][4] / max(r['counts'][3], 1):.1f}")
+    row("reference refinements", lambda r: f"{r['counts'][5]}")
+    row("one solve + one sweep (us)", lambda r: f"{r['per_solve'] * 1e6:.1f} + {r['per_sweep'] * 1e6:.2f}")
+    row("time in film solves (est., s)", lambda r: f"{(r['counts'][0] - r['counts'][2] - r['counts'][6] + r['counts'][5]) * r['per_solve'] + r['counts'][1] * r['per_sweep']:.1f}")
     if a.revolutions < 360:
-        # first 10 revolutions as measured, the rest at the rate of the later chunks (all chunks if only one)
-        first_t, first_wall = chunk_walls[0]
-        later = chunk_walls[1:]
-        if later:
-            per_rev = sum(c for _, c in later) / ((chunk_walls[-1][0] - first_t) / rev)
-        else:
-            per_rev = first_wall / (first_t / rev)
-        est = first_wall + per_rev * (360 - first_t / rev)
-        print(f"  360 revolutions, extrapolated {est:8.1f} s   ({per_rev:.2f} s per revolution after the first chunk)")
-    sel = r.time > 0.5 * duration
-    if sel.sum() > 64:
-        ratios = [float(np.mean(r[f"bearings/{b.name}/ring.speed_ratio"][sel])) for b in system.bearings]
-        f_sub = strongest_subsynchronous(r.time[sel], r["outputs/compressor_nose/x"][sel], r["outputs/compressor_nose/y"][sel],
-                                         0.95 * a.speed / 60)
-        print(f"  ring speed ratios             " + ", ".join(f"{b.name} {q:.3f}" for b, q in zip(system.bearings, ratios)))
-        print(f"  strongest sub-synchronous     {f_sub:8.1f} Hz at the compressor nose (second half of the run)")
+        def extrapolated(r):
+            first_t, first_wall = r["chunks"][0]
+            later = r["chunks"][1:]
+            per_rev = (sum(c for _, c in later) / ((r["chunks"][-1][0] - first_t) / rev)) if later else first_wall / (first_t / rev)
+            return f"{first_wall + per_rev * (360 - first_t / rev):.1f}"
+        row("360 revolutions, extrap. (s)", extrapolated)
+    if all("ratios" in r for r in res.values()):
+        row("ring speed ratios", lambda r: ", ".join(f"{q:.5f}" for q in r["ratios"]))
+        row("strongest sub-synchronous (Hz)", lambda r: f"{r['f_sub']:.1f}")
+        row("nose p2p, 2nd half (um)", lambda r: f"{r['p2p'] * 1e6:.3f}")
 
 
 if __name__ == "__main__":

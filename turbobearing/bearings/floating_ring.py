@@ -21,6 +21,7 @@ temperatures (first-order thermal lags). Per evaluation:
 from __future__ import annotations
 
 import math
+from contextlib import contextmanager
 
 import numpy as np
 from numba import njit
@@ -80,6 +81,12 @@ N_OUT = N_FORCE + len(DIAG_NAMES)
 # solver's error two to three decades under those differences (measured: d F/d x at a 1e-13 m step
 # within 0.1 %; at 1e-9 it was 8 % off and the steady-state solver failed to converge).
 DIRECT_FILM_TOL = 1e-11
+# That tolerance is needed only for the differences of the Jacobian's perturbed calls, which the film
+# answers as near calls (``film.direct``, "Two tolerances"); every other call is solved to this one.
+# Measured on tc-ffrb at 100 krpm, 360 revolutions (benchmarks/bench_reynolds_system.py): ring speed
+# ratios, the 907 Hz sub-synchronous line and the nose peak-to-peak move by less than between
+# DIRECT_FILM_TOL 1e-11 and 1e-12 (p2p 78.82 um against 78.86 / 78.74 um), at 1e-8 alike.
+DIRECT_FILM_TOL_FAR = 1e-7
 
 
 @njit(cache=True)
@@ -236,7 +243,8 @@ def _pack_film(film, model, which, feed_holes):
     circ = (fg.CircumferentialGroove(0.0, film.circumferential_groove_width),) if film.circumferential_groove_width > 0 else ()
     geo = fg.FilmGeometry(D=film.diameter, L=film.length, c=film.clearance, axial_grooves=grooves,
                           circumferential_grooves=circ, holes=holes)
-    return pack_reynolds_flat(geo, fg.Grid(*film.grid), cavitation=film.cavitation, tol=DIRECT_FILM_TOL, contact=contact)
+    return pack_reynolds_flat(geo, fg.Grid(*film.grid), cavitation=film.cavitation, tol=DIRECT_FILM_TOL,
+                              tol_far=DIRECT_FILM_TOL_FAR, contact=contact)
 
 
 class FloatingRingBearing(Bearing):
@@ -344,6 +352,23 @@ class FloatingRingBearing(Bearing):
                                              ("outer", (P_MODEL_O, P_OFF_O, P_LEN_O, P_WS_O, P_WSLEN_O))):
             if int(p[im]) == DIRECT:
                 yield (name, p[int(p[io]):int(p[io]) + int(p[il])], ws[int(p[iw]):int(p[iw]) + int(p[iwl])])
+
+    @contextmanager
+    def tight_films(self):
+        """Within the block every call of the direct Reynolds films is solved to DIRECT_FILM_TOL (a root
+        finder differences residuals at points of its own choosing, not only near calls)."""
+        from turbobearing.film.direct_flat import far_tolerance_index
+
+        held = []
+        for _, prm, _ in self._direct_films(self._ws0):
+            k = far_tolerance_index()
+            held.append((prm, k, prm[k]))
+            prm[k] = DIRECT_FILM_TOL
+        try:
+            yield
+        finally:
+            for prm, k, v in held:
+                prm[k] = v
 
     def solver_counters(self, ws, reset=False):
         """``{film: (calls, sweeps, memo hits, near calls solved, their sweeps, reference refinements, near
@@ -454,16 +479,17 @@ def steady_state(bearing: FloatingRingBearing, load, speed, housing=(0.0, 0.0), 
     guess_dir = ang + math.radians(45.0)
     a = _from_unit_disc(0.3 * math.cos(guess_dir), 0.3 * math.sin(guess_dir))
     best = None
-    for u0 in (np.array([*a, *a, 1.0, 1.0, 1.0]), np.array([*a, *a, 1.0, 3.0, 2.0]), np.array([0.05, -0.3, 0.05, -0.3, 0.8, 2.0, 1.0])):
-        for method in ("hybr", "lm"):
-            sol = root(residual, u0, method=method, tol=tol)
-            r = np.max(np.abs(residual(sol.x)))
-            if best is None or r < best[1]:
-                best = (sol.x, r)
-            if r < 1e-7:
+    with bearing.tight_films():
+        for u0 in (np.array([*a, *a, 1.0, 1.0, 1.0]), np.array([*a, *a, 1.0, 3.0, 2.0]), np.array([0.05, -0.3, 0.05, -0.3, 0.8, 2.0, 1.0])):
+            for method in ("hybr", "lm"):
+                sol = root(residual, u0, method=method, tol=tol)
+                r = np.max(np.abs(residual(sol.x)))
+                if best is None or r < best[1]:
+                    best = (sol.x, r)
+                if r < 1e-7:
+                    break
+            if best[1] < 1e-7:
                 break
-        if best[1] < 1e-7:
-            break
     u, r = best
     if r > 1e-6:
         raise TurbobearingError(

@@ -138,9 +138,9 @@ def pack_reynolds(geometry: FilmGeometry, grid: Grid = Grid(), cavitation="reyno
     ag, cg, sh = pack_features(geometry)
     if omega is None:
         rows = circumferential_groove_rows(cg, z_nodes(m)) if m > 1 else ()
+        # also for the mass-conserving model: its old cap at 1.7 took 1.5-1.9 times the sweeps of this factor
+        # on fed films (feed holes, grooves; 121 x 21) and did not make the full/cavitated switching safer
         omega = optimal_omega(n, m, L / D, long_bearing, supply_rows=rows)
-        if cavitation == "jfo":
-            omega = min(omega, 1.7)  # the full/cavitated switching tolerates less over-relaxation
     fp[F_OMEGA_P] = check_range("omega (SOR factor)", omega, 0.0, 2.0, lo_inclusive=False, hi_inclusive=False)
     fp[F_OMEGA_G] = check_range("omega_fill", omega_fill, 0.0, 1.0, lo_inclusive=False)
     fp[F_H_FLOOR] = check_range("h_floor", h_floor, 0.0, 0.1, lo_inclusive=False)

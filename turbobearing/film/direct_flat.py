@@ -16,7 +16,8 @@ import numpy as np
 from numba import njit
 
 from turbobearing.film.direct import (
-    A_ALPHA_IN, A_ALPHA_OUT, A_CALLS, A_HITS, A_MEMO, A_NEAR, A_NEAR_SWEEPS, A_REFINE, A_SCALED, A_SWEEPS, N_AUX, pack_reynolds, reynolds_film,
+    A_ALPHA_IN, A_ALPHA_OUT, A_CALLS, A_HITS, A_MEMO, A_NEAR, A_NEAR_SWEEPS, A_REFINE, A_SCALED, A_SWEEPS, F_TOL_FAR, N_AUX,
+    pack_reynolds, reynolds_film,
 )
 from turbobearing.film.reynolds import rb_scratch_size
 
@@ -121,6 +122,11 @@ def reset_counters(prm, ws):
     k = _aux_offset(prm)
     for a in _COUNTERS:
         ws[k + a] = 0.0
+
+
+def far_tolerance_index():
+    """Index in a flat parameter vector of ``tol_far`` (``direct.pack_reynolds``)."""
+    return N_HDR + F_TOL_FAR
 
 
 def memo_flag_offset(prm):

@@ -458,6 +458,141 @@ def _scatter_row(Pf, RB, k, b, hw):
 
 
 @njit(cache=True)
+def _rb_gather_row(P, mask, AE, AN, ID, RR, SW, psup, RB, j):
+    """Row j of P and of the per-node coefficients into the colour-contiguous storage of ``sor_red_black``
+    (both colours and, with n odd, the seam node)."""
+    n_z, n = P.shape
+    hw = n // 2
+    sz = n_z * hw
+    Pf = P.reshape(-1)
+    for c in range(2):
+        i0 = (j + c) & 1
+        k = c * sz + j * hw
+        if 0 < j < n_z - 1:
+            _gather_row(RB, k, Pf, AE.reshape(-1), AN.reshape(-1), ID.reshape(-1), RR.reshape(-1), SW.reshape(-1),
+                        mask.reshape(-1), j * n, i0, hw, n, psup, sz)
+        else:
+            for m in range(hw):
+                RB[k + m] = P[j, i0 + 2 * m]
+                for f in range(1, 7):
+                    RB[2 * f * sz + k + m] = 0.0
+                RB[12 * sz + k + m] = -P[j, i0 + 2 * m]
+    if n % 2 == 1:
+        # the seam column with its coefficients, in the scratch after the two colours
+        base = N_RB_ARRAYS * sz
+        RB[base + j] = P[j, n - 1]
+        if 0 < j < n_z - 1:
+            RB[base + n_z + j] = AE[j, n - 1]
+            RB[base + 2 * n_z + j] = AE[j, n - 2]
+            RB[base + 3 * n_z + j] = AN[j, n - 1]
+            RB[base + 4 * n_z + j] = AN[j - 1, n - 1]
+            RB[base + 5 * n_z + j], RB[base + 6 * n_z + j] = _node_coefficients(P, mask, ID, RR, SW, psup, j, n - 1)
+
+
+@njit(cache=True)
+def _rb_scatter(P, RB):
+    """The pressures in the colour-contiguous storage back into P."""
+    n_z, n = P.shape
+    hw = n // 2
+    sz = n_z * hw
+    if n % 2 == 1:
+        base = N_RB_ARRAYS * sz
+        for j in range(n_z):
+            P[j, n - 1] = RB[base + j]
+    Pf = P.reshape(-1)
+    for c in range(2):
+        for j in range(n_z):
+            _scatter_row(Pf, RB, c * sz + j * hw, j * n + ((j + c) & 1), hw)
+
+
+@njit(cache=True)
+def _rb_sweep(RB, n_z, n, omega, check, acc):
+    """One red-black sweep (both colours, then the seam column) in the storage of ``sor_red_black``; with
+    ``check`` it gathers the largest change and the range of the free-node pressures into acc."""
+    hw = n // 2
+    odd = n % 2 == 1
+    sz = n_z * hw
+    base = N_RB_ARRAYS * sz
+    p_seam = RB[base:base + n_z]
+    s_e = RB[base + n_z:base + 2 * n_z]
+    s_w = RB[base + 2 * n_z:base + 3 * n_z]
+    s_n = RB[base + 3 * n_z:base + 4 * n_z]
+    s_s = RB[base + 4 * n_z:base + 5 * n_z]
+    s_idg = RB[base + 5 * n_z:base + 6 * n_z]
+    s_q = RB[base + 6 * n_z:base + 7 * n_z]
+    for c in range(2):
+        pc = RB[c * sz:(c + 1) * sz]
+        po = RB[(1 - c) * sz:(2 - c) * sz]
+        aE = RB[(2 + c) * sz:(3 + c) * sz]
+        aW = RB[(4 + c) * sz:(5 + c) * sz]
+        aN = RB[(6 + c) * sz:(7 + c) * sz]
+        aS = RB[(8 + c) * sz:(9 + c) * sz]
+        idg = RB[(10 + c) * sz:(11 + c) * sz]
+        q = RB[(12 + c) * sz:(13 + c) * sz]
+        for j in range(1, n_z - 1):
+            i0 = (j + c) & 1
+            b = j * hw
+            # the unit-stride run: all nodes but the one at the seam
+            m0 = 1 if i0 == 0 else 0
+            ub = uint64(b + m0)
+            ue = uint64(b + m0 + i0)
+            uw = uint64(b + m0 + i0 - 1)
+            un = uint64(b + hw + m0)
+            us = uint64(b - hw + m0)
+            if check:
+                _rb_row_check(pc, po, aE, aW, aN, aS, idg, q, ub, ue, uw, un, us, hw - 1, omega, acc)
+            else:
+                _rb_row(pc, po, aE, aW, aN, aS, idg, q, ub, ue, uw, un, us, hw - 1, omega)
+            # the seam node of this row and colour
+            if i0 == 0:
+                k = uint64(b)
+                wrap = p_seam[j] if odd else po[k + uint64(hw - 1)]
+                snb = aE[k] * po[k] + aW[k] * wrap
+            else:
+                k = uint64(b + hw - 1)
+                wrap = p_seam[j] if odd else po[uint64(b)]
+                snb = aE[k] * wrap + aW[k] * po[k]
+            snb += aN[k] * po[k + uint64(hw)] + aS[k] * po[k - uint64(hw)]
+            pk = pc[k]
+            pn = _relaxed(pk, snb, idg[k], q[k], omega)
+            pc[k] = pn
+            if check:
+                _track(pk, pn, idg[k], acc)
+    if odd:
+        # seam column n - 1, sequential along z: west (j, n - 2) is the last node of its colour,
+        # east (j, 0) the first of its colour
+        for j in range(1, n_z - 1):
+            pw = RB[((n - 2 + j) & 1) * sz + j * hw + hw - 1]
+            pe = RB[(j & 1) * sz + j * hw]
+            snb = s_e[j] * pe + s_w[j] * pw + s_n[j] * p_seam[j + 1] + s_s[j] * p_seam[j - 1]
+            pk = p_seam[j]
+            pn = _relaxed(pk, snb, s_idg[j], s_q[j], omega)
+            p_seam[j] = pn
+            if check:
+                _track(pk, pn, s_idg[j], acc)
+
+
+@njit(cache=True)
+def _relative_change(acc):
+    """Largest change relative to the range of the free-node pressures (acc from a check sweep)."""
+    dp, pm, pl = acc[0], acc[1], acc[2]
+    span = pm - pl if pm - pl > 1e-9 * pm else pm
+    return dp / span if span > 0.0 else (0.0 if dp == 0.0 else 1.0)
+
+
+@njit(cache=True)
+def _next_check(it, change, it_prev, change_prev, tol):
+    """Sweep of the next convergence check: after as many sweeps as the geometric rate between the last
+    two checks says are still needed (at least 2, at most 24; 4 after the first check)."""
+    jump = 4
+    if it_prev > 0 and 0.0 < change < change_prev:
+        rate = math.log(change / change_prev) / (it - it_prev)  # < 0
+        need = math.log(tol / change) / rate
+        jump = 24 if need > 24.0 else (2 if need < 2.0 else int(math.ceil(need)))
+    return it + jump
+
+
+@njit(cache=True)
 def sor_red_black(P, mask, AE, AN, ID, RR, SW, p_supply, omega, tol, max_iter, RB):
     """Projected red-black SOR of the Reynolds model (n_z >= 3); returns (iterations, final change).
 
@@ -477,43 +612,9 @@ def sor_red_black(P, mask, AE, AN, ID, RR, SW, p_supply, omega, tol, max_iter, R
     first or last node.
     """
     n_z, n = P.shape
-    hw = n // 2
-    odd = n % 2 == 1
-    sz = n_z * hw
     psup = max(p_supply, 0.0)
-    # gather: pressures and per-node coefficients into colour-contiguous storage
-    Pf = P.reshape(-1)
-    for c in range(2):
-        for j in range(n_z):
-            i0 = (j + c) & 1
-            k = c * sz + j * hw
-            if 0 < j < n_z - 1:
-                _gather_row(RB, k, Pf, AE.reshape(-1), AN.reshape(-1), ID.reshape(-1), RR.reshape(-1), SW.reshape(-1),
-                            mask.reshape(-1), j * n, i0, hw, n, psup, sz)
-            else:
-                for m in range(hw):
-                    RB[k + m] = P[j, i0 + 2 * m]
-                    for f in range(1, 7):
-                        RB[2 * f * sz + k + m] = 0.0
-                    RB[12 * sz + k + m] = -P[j, i0 + 2 * m]
-    # the seam column (n odd) with its coefficients, in the scratch after the two colours
-    base = N_RB_ARRAYS * sz
-    p_seam = RB[base:base + n_z]
-    s_e = RB[base + n_z:base + 2 * n_z]
-    s_w = RB[base + 2 * n_z:base + 3 * n_z]
-    s_n = RB[base + 3 * n_z:base + 4 * n_z]
-    s_s = RB[base + 4 * n_z:base + 5 * n_z]
-    s_idg = RB[base + 5 * n_z:base + 6 * n_z]
-    s_q = RB[base + 6 * n_z:base + 7 * n_z]
-    if odd:
-        for j in range(n_z):
-            p_seam[j] = P[j, n - 1]
-            if 0 < j < n_z - 1:
-                s_e[j] = AE[j, n - 1]
-                s_w[j] = AE[j, n - 2]
-                s_n[j] = AN[j, n - 1]
-                s_s[j] = AN[j - 1, n - 1]
-                s_idg[j], s_q[j] = _node_coefficients(P, mask, ID, RR, SW, psup, j, n - 1)
+    for j in range(n_z):
+        _rb_gather_row(P, mask, AE, AN, ID, RR, SW, psup, RB, j)
     acc = np.zeros(3)
     it = 0
     change = 1.0
@@ -525,77 +626,15 @@ def sor_red_black(P, mask, AE, AN, ID, RR, SW, p_supply, omega, tol, max_iter, R
         acc[0] = 0.0
         acc[1] = 0.0
         acc[2] = 1e300
-        for c in range(2):
-            pc = RB[c * sz:(c + 1) * sz]
-            po = RB[(1 - c) * sz:(2 - c) * sz]
-            aE = RB[(2 + c) * sz:(3 + c) * sz]
-            aW = RB[(4 + c) * sz:(5 + c) * sz]
-            aN = RB[(6 + c) * sz:(7 + c) * sz]
-            aS = RB[(8 + c) * sz:(9 + c) * sz]
-            idg = RB[(10 + c) * sz:(11 + c) * sz]
-            q = RB[(12 + c) * sz:(13 + c) * sz]
-            for j in range(1, n_z - 1):
-                i0 = (j + c) & 1
-                b = j * hw
-                # the unit-stride run: all nodes but the one at the seam
-                m0 = 1 if i0 == 0 else 0
-                ub = uint64(b + m0)
-                ue = uint64(b + m0 + i0)
-                uw = uint64(b + m0 + i0 - 1)
-                un = uint64(b + hw + m0)
-                us = uint64(b - hw + m0)
-                if check:
-                    _rb_row_check(pc, po, aE, aW, aN, aS, idg, q, ub, ue, uw, un, us, hw - 1, omega, acc)
-                else:
-                    _rb_row(pc, po, aE, aW, aN, aS, idg, q, ub, ue, uw, un, us, hw - 1, omega)
-                # the seam node of this row and colour
-                if i0 == 0:
-                    k = uint64(b)
-                    wrap = p_seam[j] if odd else po[k + uint64(hw - 1)]
-                    snb = aE[k] * po[k] + aW[k] * wrap
-                else:
-                    k = uint64(b + hw - 1)
-                    wrap = p_seam[j] if odd else po[uint64(b)]
-                    snb = aE[k] * wrap + aW[k] * po[k]
-                snb += aN[k] * po[k + uint64(hw)] + aS[k] * po[k - uint64(hw)]
-                pk = pc[k]
-                pn = _relaxed(pk, snb, idg[k], q[k], omega)
-                pc[k] = pn
-                if check:
-                    _track(pk, pn, idg[k], acc)
-        if odd:
-            # seam column n - 1, sequential along z: west (j, n - 2) is the last node of its colour,
-            # east (j, 0) the first of its colour
-            for j in range(1, n_z - 1):
-                pw = RB[((n - 2 + j) & 1) * sz + j * hw + hw - 1]
-                pe = RB[(j & 1) * sz + j * hw]
-                snb = s_e[j] * pe + s_w[j] * pw + s_n[j] * p_seam[j + 1] + s_s[j] * p_seam[j - 1]
-                pk = p_seam[j]
-                pn = _relaxed(pk, snb, s_idg[j], s_q[j], omega)
-                p_seam[j] = pn
-                if check:
-                    _track(pk, pn, s_idg[j], acc)
+        _rb_sweep(RB, n_z, n, omega, check, acc)
         if check:
-            dp, pm, pl = acc[0], acc[1], acc[2]
-            span = pm - pl if pm - pl > 1e-9 * pm else pm
-            change = dp / span if span > 0.0 else (0.0 if dp == 0.0 else 1.0)
+            change = _relative_change(acc)
             if change <= tol:
                 break
-            jump = 4
-            if it_prev > 0 and 0.0 < change < change_prev:
-                rate = math.log(change / change_prev) / (it - it_prev)  # < 0
-                need = math.log(tol / change) / rate
-                jump = 24 if need > 24.0 else (2 if need < 2.0 else int(math.ceil(need)))
+            next_check = _next_check(it, change, it_prev, change_prev, tol)
             it_prev = it
             change_prev = change
-            next_check = it + jump
-    # scatter back
-    if odd:
-        for j in range(n_z):
-            P[j, n - 1] = p_seam[j]
-    for c in range(2):
-        for j in range(n_z):
-            _scatter_row(Pf, RB, c * sz + j * hw, j * n + ((j + c) & 1), hw)
+    _rb_scatter(P, RB)
     return it, change
 
 
