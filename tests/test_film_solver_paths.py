@@ -1,6 +1,6 @@
 """The direct film's fast paths against its plain solve (one tolerance, every call solved afresh from the
-previous field): plain, grooved, holed and mass-conserving films along a whirl, with the perturbations a
-finite-difference Jacobian makes."""
+previous field; for the mass-conserving model the natural-order sweep): plain, grooved, holed and
+mass-conserving films along a whirl, with the perturbations a finite-difference Jacobian makes."""
 
 import math
 
@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 
 from turbobearing.film import outputs as o
-from turbobearing.film.direct import pack_reynolds, reynolds_film, set_member_angles
+from turbobearing.film.direct import W_G, W_P, pack_reynolds, reynolds_film, set_member_angles
 from turbobearing.film.direct_flat import pack_reynolds_flat, reynolds_film_flat, solver_counters
-from turbobearing.film.geometry import AxialGroove, FilmGeometry, Grid, SupplyHole
+from turbobearing.film.geometry import AxialGroove, CircumferentialGroove, FilmGeometry, Grid, SupplyHole
 
 D, L, C, MU, P_S = 8.5e-3, 7.4e-3, 15e-6, 6e-3, 3e5
 W_J, W_R = 10500.0, 3100.0
@@ -99,3 +99,24 @@ def test_features_kept_between_calls_equal_features_evaluated_afresh():
         again = call(prm, ws, ex, ey, vx, vy, whirl(1)[4])
         fresh = call(*pack_reynolds(geo, Grid(121, 21), tol=1e-10, max_iter=100000), ex, ey, vx, vy, whirl(1)[4])
         assert np.allclose(again[KEYS], fresh[KEYS], rtol=1e-8, atol=0), name
+
+
+@pytest.mark.parametrize("n_phi", [121, 120])
+def test_jfo_zebra_sweep_equals_the_natural_sweep(n_phi):
+    """The mass-conserving model in zebra row order (the default) and in ``reynolds.sor``'s natural order
+    solve the same discrete problem: same pressure and fill fields from a cold start on fed films with
+    holes, grooves and a supply groove."""
+    grooved = FilmGeometry(D=D, L=L, c=C, axial_grooves=FILMS["grooved"][0].axial_grooves,
+                           holes=(SupplyHole(0.0, 0.0, 1.5e-3, surface="outer"),))
+    circ = FilmGeometry(D=D, L=L, c=C, holes=(SupplyHole(0.3, 1.5e-3, 1.2e-3, surface="outer"),),
+                        circumferential_grooves=(CircumferentialGroove(-2.0e-3, 0.8e-3),))
+    for geo in (FILMS["holed"][0], grooved, circ):
+        fields = []
+        for solver in ("ordered", "natural"):
+            prm, ws = pack_reynolds(geo, Grid(n_phi, 21), cavitation="jfo", tol=1e-12, max_iter=200000, solver=solver)
+            out = call(prm, ws, *whirl(5))
+            assert out[o.RESIDUAL] <= 1e-12 and 0.1 < out[o.CAV_FRAC] < 0.9
+            fields.append((ws[W_P].copy(), ws[W_G].copy(), out[KEYS].copy()))
+        (p0, g0, f0), (p1, g1, f1) = fields
+        assert np.abs(p0 - p1).max() < 1e-9 * p1.max() and np.abs(g0 - g1).max() < 1e-8
+        assert np.allclose(f0, f1, rtol=1e-8, atol=0)

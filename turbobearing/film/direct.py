@@ -65,15 +65,16 @@ from turbobearing.film.geometry import OUTER, FilmGeometry, Grid, _surface, chec
 from turbobearing.film.kinematics import TWO_PI, film_power, line_of_centres
 from turbobearing.film.loads import integrate
 from turbobearing.film.reynolds import (
-    MODEL_JFO, MODEL_REYNOLDS, coefficients, optimal_omega, rb_scratch_size, set_boundaries, sor, sor_red_black, streamer_fill,
-    supply_injection,
+    MODEL_JFO, MODEL_REYNOLDS, coefficients, optimal_omega, rb_scratch_size, set_boundaries, sor, sor_jfo_zebra, sor_red_black,
+    streamer_fill, supply_injection,
 )
 from turbobearing.film.roughness import N_ROUGH, R_SIGMA, pack_roughness
 from turbobearing.film.thickness import circumferential_groove_rows, film_field, z_nodes
 
 # settings vector prm[0]
 (F_MODEL, F_P_CAV, F_TOL, F_MAX_ITER, F_OMEGA_P, F_OMEGA_G, F_H_FLOOR, F_FULL_SHEAR, F_MAP_SURF, F_TOL_FAR,
- F_CONTACT) = range(11)
+ F_SOLVER, F_CONTACT) = range(12)
+SOLVERS = ("ordered", "natural")  # F_SOLVER: red-black (Reynolds) / zebra (JFO) sweeps, or reynolds.sor for both
 N_SETTINGS = F_CONTACT + N_CONTACT
 # aux vector ws[-1]
 (A_TX, A_TY, A_VTX, A_VTY, A_ALPHA_IN, A_ALPHA_OUT, A_DT, A_MOLD_OK, A_CALLS, A_SWEEPS, A_HITS, A_MEMO, A_NEAR,
@@ -112,12 +113,14 @@ PARALLEL = 1e-6  # a near call is along an earlier one's direction when it diffe
 
 def pack_reynolds(geometry: FilmGeometry, grid: Grid = Grid(), cavitation="reynolds", p_cav=0.0, tol=1e-6,
                   max_iter=20000, omega=None, omega_fill=1.0, h_floor=1e-3, full_film_shear=False,
-                  roughness=None, contact=None, long_bearing=False, tol_far=None):
+                  roughness=None, contact=None, long_bearing=False, tol_far=None, solver="ordered"):
     """Validate and pack a film for ``reynolds_film``; returns ``(prm, ws)``.
 
     cavitation: 'reynolds' | 'jfo'.  p_cav: cavitation pressure, gauge (Pa), <= 0.  tol: convergence
     tolerance (relative change per sweep).  tol_far: tolerance of the calls that are not near the
-    reference call (module docstring; None = tol).  omega: SOR factor (None = from the grid).  h_floor:
+    reference call (module docstring; None = tol).  solver: 'ordered' (red-black sweeps for the Reynolds
+    model, zebra row order for JFO, SIMD code) or 'natural' (``reynolds.sor``, the general sweep; same
+    solution).  omega: SOR factor (None = from the grid).  h_floor:
     smallest gap used in the flow terms, as a fraction of c (the film does not fail when it closes).
     full_film_shear: shear over the whole film as if filled (Raimondi & Boyd convention) instead of
     the fill ratio.  roughness: ``roughness.pack_roughness(...)`` (Patir–Cheng), contact:
@@ -132,6 +135,9 @@ def pack_reynolds(geometry: FilmGeometry, grid: Grid = Grid(), cavitation="reyno
     fp[F_P_CAV] = check_range("p_cav (cavitation pressure)", p_cav, -1.0e5, 0.0, unit=" Pa")
     fp[F_TOL] = check_range("tol", tol, 0.0, 1e-2, lo_inclusive=False)
     fp[F_TOL_FAR] = tol if tol_far is None else check_range("tol_far", tol_far, tol, 1e-2)
+    if solver not in SOLVERS:
+        raise ParameterError(f"solver must be one of {', '.join(SOLVERS)}, got {solver!r}")
+    fp[F_SOLVER] = SOLVERS.index(solver)
     fp[F_MAX_ITER] = int(check_range("max_iter", max_iter, 1, 1e7))
     n, m = grid.n_phi, grid.n_z
     theta = np.arange(n) * (TWO_PI / n)
@@ -302,8 +308,12 @@ def _solve(key, tol, prm, ws, out):
     p_cav = fp[F_P_CAV]
     p_sup = (p_s - p_cav) / psc
     set_boundaries(P, G, mask, -p_cav / psc, p_sup)
-    if model == MODEL_REYNOLDS and n_z > 2:
+    ordered = fp[F_SOLVER] == 0.0 and n_z > 2
+    if ordered and model == MODEL_REYNOLDS:
         iters, change = sor_red_black(P, mask, AE, AN, ID, RR, SW, p_sup, fp[F_OMEGA_P], tol, int(fp[F_MAX_ITER]), RB)
+    elif ordered:
+        iters, change = sor_jfo_zebra(P, G, mask, AE, AN, CE, TA, TB, ID, SW, p_sup, fp[F_OMEGA_P], fp[F_OMEGA_G], tol,
+                                      int(fp[F_MAX_ITER]), RB)
     else:
         iters, change = sor(P, G, mask, AE, AN, CE, TA, TB, ID, RR, SW, p_sup, model, fp[F_OMEGA_P], fp[F_OMEGA_G],
                             tol, int(fp[F_MAX_ITER]))

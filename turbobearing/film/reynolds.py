@@ -340,10 +340,18 @@ def sor(P, G, mask, AE, AN, CE, TA, TB, ID, RR, SW, p_supply, model, omega_p, om
 N_RB_ARRAYS = 14  # p, aE, aW, aN, aS, 1/diag (blended), offset (blended), each for 2 colours
 
 
+# mass-conserving zebra sweep: per row parity an (n_phi, rows + 2) array of each: P, g, AE east, AE west,
+# AN north, AN south, (1 - w)/diag, alpha, 1/alpha, east and west upwind Couette factors, TB, supply
+# terms of the full and the cavitated update, free-node flag
+(Z_P, Z_G, Z_AEE, Z_AEW, Z_ANN, Z_ANS, Z_IDG, Z_AL, Z_IAL, Z_GE, Z_GW, Z_TB, Z_WPS, Z_SRC, Z_FR) = range(15)
+N_Z_ARRAYS = 15
+
+
 @njit(cache=True)
 def rb_scratch_size(n_phi, n_z):
-    """Length of the scratch vector ``sor_red_black`` works in (two colours, then the seam column)."""
-    return N_RB_ARRAYS * n_z * (n_phi // 2) + 7 * n_z
+    """Length of the scratch vector ``sor_red_black`` (two colours, then the seam column) and
+    ``sor_jfo_zebra`` (two row parities) work in."""
+    return max(N_RB_ARRAYS * n_z * (n_phi // 2) + 7 * n_z, N_Z_ARRAYS * n_phi * (n_z + 4))
 
 
 @njit(cache=True)
@@ -635,6 +643,164 @@ def sor_red_black(P, mask, AE, AN, ID, RR, SW, p_supply, omega, tol, max_iter, R
             it_prev = it
             change_prev = change
     _rb_scatter(P, RB)
+    return it, change
+
+
+@njit(cache=True, fastmath=_FM)
+def _jfo_zebra_rows(ZS, b, bo, w, wo, n, c0, cnt, off_s, downstream, omega_p, omega_g, acc):
+    """One pass of ``sor_jfo_zebra`` over the rows of one parity (columns c0 .. c0 + cnt of its arrays at
+    ZS[b ...], the other parity's at ZS[bo ...]), node by node in the flow direction, all rows at once."""
+    sz = n * w
+    szo = n * wo
+    X = ZS[b + Z_P * sz:b + (Z_P + 1) * sz]
+    Gf = ZS[b + Z_G * sz:b + (Z_G + 1) * sz]
+    AEE = ZS[b + Z_AEE * sz:b + (Z_AEE + 1) * sz]
+    AEW = ZS[b + Z_AEW * sz:b + (Z_AEW + 1) * sz]
+    ANN = ZS[b + Z_ANN * sz:b + (Z_ANN + 1) * sz]
+    ANS = ZS[b + Z_ANS * sz:b + (Z_ANS + 1) * sz]
+    IDG = ZS[b + Z_IDG * sz:b + (Z_IDG + 1) * sz]
+    AL = ZS[b + Z_AL * sz:b + (Z_AL + 1) * sz]
+    IAL = ZS[b + Z_IAL * sz:b + (Z_IAL + 1) * sz]
+    GE = ZS[b + Z_GE * sz:b + (Z_GE + 1) * sz]
+    GW = ZS[b + Z_GW * sz:b + (Z_GW + 1) * sz]
+    TBv = ZS[b + Z_TB * sz:b + (Z_TB + 1) * sz]
+    WPS = ZS[b + Z_WPS * sz:b + (Z_WPS + 1) * sz]
+    SRC = ZS[b + Z_SRC * sz:b + (Z_SRC + 1) * sz]
+    FR = ZS[b + Z_FR * sz:b + (Z_FR + 1) * sz]
+    Xo = ZS[bo + Z_P * szo:bo + (Z_P + 1) * szo]
+    dp = acc[0]
+    pm = acc[1]
+    pl = acc[2]
+    dg = acc[3]
+    uw = uint64(w)
+    for ii in range(n):
+        i = ii if downstream else n - 1 - ii
+        iw = i - 1 if i > 0 else n - 1
+        ie = i + 1 if i < n - 1 else 0
+        k0 = uint64(i) * uw + uint64(c0)
+        kw0 = uint64(iw) * uw + uint64(c0)
+        ke0 = uint64(ie) * uw + uint64(c0)
+        ks0 = uint64(i) * uint64(wo) + uint64(c0 + off_s)
+        for m in range(cnt):
+            um = uint64(m)
+            k = k0 + um
+            ks = ks0 + um
+            pk = X[k]
+            gk = Gf[k]
+            snb = AEE[k] * X[ke0 + um] + AEW[k] * X[kw0 + um] + ANN[k] * Xo[ks + uint64(1)] + ANS[k] * Xo[ks]
+            beta = GE[k] * Gf[ke0 + um] - GW[k] * Gf[kw0 + um] + TBv[k]
+            pn = pk + omega_p * ((snb - AL[k] - beta) * IDG[k] + WPS[k] - pk)  # full-film trial
+            gc = (snb - beta) * IAL[k] + SRC[k]  # the fill that balances the node's flows at P = 0
+            gn = gk + omega_g * (gc - gk)
+            gn = 1.0 if gn > 1.0 else (0.0 if gn < 0.0 else gn)
+            full = pn > 0.0
+            fr = FR[k] > 0.0
+            pn = (pn if full else 0.0) if fr else pk
+            gn = (1.0 if full else gn) if fr else gk
+            X[k] = pn
+            Gf[k] = gn
+            d = abs(pn - pk)
+            dp = d if d > dp else dp
+            d = abs(gn - gk)
+            dg = d if d > dg else dg
+            v = pn if fr else 0.0
+            pm = v if v > pm else pm
+            v = pn if fr else 1e300
+            pl = v if v < pl else pl
+    acc[0] = dp
+    acc[1] = pm
+    acc[2] = pl
+    acc[3] = dg
+
+
+@njit(cache=True)
+def sor_jfo_zebra(P, G, mask, AE, AN, CE, TA, TB, ID, SW, p_supply, omega_p, omega_g, tol, max_iter, ZS):
+    """The mass-conserving (JFO) sweep of ``sor`` in zebra order (n_z >= 3); returns (iterations, change).
+
+    The same node update as ``sor`` (full-film trial, else P = 0 and the fill ratio from the node's flow
+    balance, upwinded Couette fluxes, supply blend) and the same order along each row, node by node in
+    the direction of the Couette flow, so that the fill is carried through a cavitated arc in one
+    sweep; but the rows of one parity (odd, then even) are relaxed together: rows of one parity do not
+    touch each other, so their nodes at one angle are independent and the compiler keeps them in SIMD
+    lanes, where ``sor`` waits for each node's predecessor.  Rows side by side in per-parity arrays of
+    (n_phi, rows + 2) (a never-written padding column at either end); per-node constants of the update
+    (alpha, 1/alpha, upwind factors, supply terms) are set up once.  Same convergence measure as
+    ``sor``; ``ZS``: scratch of ``rb_scratch_size``."""
+    n_z, n = P.shape
+    psup = max(p_supply, 0.0)
+    tot = 0.0
+    for j in range(n_z):
+        for i in range(n):
+            tot += CE[j, i]
+    downstream = tot >= 0.0
+    wd = ((n_z + 1) // 2 + 2, n_z // 2 + 2)
+    base = (0, N_Z_ARRAYS * n * wd[0])
+    ZS[:N_Z_ARRAYS * n * (wd[0] + wd[1])] = 0.0
+    for j in range(n_z):
+        c = j & 1
+        w = wd[c]
+        sz = n * w
+        b = base[c]
+        col = j // 2 + 1
+        for i in range(n):
+            k = b + i * w + col
+            ZS[k + Z_P * sz] = P[j, i]
+            ZS[k + Z_G * sz] = G[j, i]
+            if 0 < j < n_z - 1 and mask[j, i] == FREE:
+                iw = i - 1 if i > 0 else n - 1
+                wk = SW[j, i]
+                ce = CE[j, i]
+                cw = CE[j, iw]
+                alpha = (ce if ce > 0.0 else 0.0) - (cw if cw < 0.0 else 0.0) + TA[j, i]
+                ZS[k + Z_AEE * sz] = AE[j, i]
+                ZS[k + Z_AEW * sz] = AE[j, iw]
+                ZS[k + Z_ANN * sz] = AN[j, i]
+                ZS[k + Z_ANS * sz] = AN[j - 1, i]
+                ZS[k + Z_IDG * sz] = (1.0 - wk) * ID[j, i]
+                ZS[k + Z_AL * sz] = alpha
+                ZS[k + Z_GE * sz] = ce if ce < 0.0 else 0.0
+                ZS[k + Z_GW * sz] = cw if cw > 0.0 else 0.0
+                ZS[k + Z_TB * sz] = TB[j, i]
+                ZS[k + Z_WPS * sz] = wk * psup
+                src = wk / ((1.0 - wk) * ID[j, i]) * psup if (wk > 0.0 and ID[j, i] > 0.0) else 0.0
+                if alpha > 0.0:
+                    ZS[k + Z_IAL * sz] = 1.0 / alpha
+                    ZS[k + Z_SRC * sz] = src / alpha
+                else:
+                    ZS[k + Z_SRC * sz] = 1.0  # no outflow to balance: full
+                ZS[k + Z_FR * sz] = 1.0
+    acc = np.zeros(4)
+    it = 0
+    change = 1.0
+    for it in range(1, max_iter + 1):
+        acc[0] = 0.0
+        acc[1] = 0.0
+        acc[2] = 1e300
+        acc[3] = 0.0
+        for c in (1, 0):
+            lo = 1 if c == 1 else 2
+            hi = n_z - 2 if (n_z - 2) % 2 == c else n_z - 3
+            if hi < lo:
+                continue
+            c0 = lo // 2 + 1
+            _jfo_zebra_rows(ZS, base[c], base[1 - c], wd[c], wd[1 - c], n, c0, hi // 2 + 1 - c0 + 1,
+                            0 if c == 1 else -1, downstream, omega_p, omega_g, acc)
+        dp, pm, pl, dg = acc[0], acc[1], acc[2], acc[3]
+        span = pm - pl if pm - pl > 1e-9 * pm else pm
+        change = dp / span if span > 0.0 else (0.0 if dp == 0.0 else 1.0)
+        if dg > change:
+            change = dg
+        if change <= tol:
+            break
+    for j in range(n_z):
+        c = j & 1
+        w = wd[c]
+        sz = n * w
+        b = base[c]
+        col = j // 2 + 1
+        for i in range(n):
+            P[j, i] = ZS[b + i * w + col + Z_P * sz]
+            G[j, i] = ZS[b + i * w + col + Z_G * sz]
     return it, change
 
 
