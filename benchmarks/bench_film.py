@@ -5,8 +5,8 @@
 Targets: warm 121x21 solve <= 1 ms (Reynolds and mass-conserving), database look-up with force assembly
 in numba <= 1 us, default tables <= 60 s on 2 cores.  Timing: the best of three rounds of
 time.perf_counter around many repetitions (the machine is shared); compilation is excluded by a first
-call (and numba's on-disk cache).  The mass-conserving (JFO) films are timed with the old relaxation
-factor (capped at 1.7) and today's side by side.  A JFO film needs a supply: the plain JFO film of
+call (and numba's on-disk cache).  The mass-conserving (JFO) films are timed on the old path (natural-order
+sweep, relaxation factor capped at 1.7) and today's (zebra row order, optimal factor) side by side.  A JFO film needs a supply: the plain JFO film of
 earlier versions of this benchmark had none and was empty (fully cavitated, zero force), so the JFO
 lines time fed films.  ``--compile``: first use of the film kernels in a fresh numba cache (a
 subprocess), i.e. what a new install compiles before its first direct-film run.
@@ -49,8 +49,8 @@ def orbit_state(k, n_per_rev, eps=0.55, w=2 * math.pi * 1500.0):
     return ex, ey, vex, vey, w, 0.3 * w
 
 
-def bench_direct(cavitation, geometry, label, steps=400, n_per_rev=200, omega=None):
-    prm, ws = pack_reynolds(geometry, Grid(121, 21), cavitation=cavitation, tol=1e-6, omega=omega)
+def bench_direct(cavitation, geometry, label, steps=400, n_per_rev=200, omega=None, solver="ordered"):
+    prm, ws = pack_reynolds(geometry, Grid(121, 21), cavitation=cavitation, tol=1e-6, omega=omega, solver=solver)
     out = np.zeros(o.N_OUT)
     for k in range(20):  # compile / cold start / settle
         reynolds_film(*orbit_state(k, n_per_rev), D, L, C, MU, 3e5, prm, ws, out)
@@ -142,7 +142,7 @@ def main(argv=None):
     bench_direct("reynolds", grooved, "Reynolds, 6 grooves + feed hole")
     old_omega = min(optimal_omega(121, 21, L / D), 1.7)
     for geo, name in ((holed, "4 feed holes"), (grooved, "6 grooves + feed hole")):
-        bench_direct("jfo", geo, f"JFO (quasi-steady), {name}, old omega", omega=old_omega)
+        bench_direct("jfo", geo, f"JFO (quasi-steady), {name}, old", omega=old_omega, solver="natural")
         bench_direct("jfo", geo, f"JFO (quasi-steady), {name}, new")
     print("look-ups")
     bench_lookup(short_film, pack_short(), "short bearing (closed form)")

@@ -373,6 +373,18 @@ def _relaxed(pk, snb, idg, q, omega):
     return 0.0 if pn < 0.0 else pn
 
 
+@njit(inline="always")
+def _measured(dp, pm, pl, pk, pn, free):
+    """Convergence bookkeeping of one node update: largest change, range of the free-node pressures."""
+    d = abs(pn - pk)
+    dp = d if d > dp else dp
+    v = pn if free else 0.0
+    pm = v if v > pm else pm
+    v = pn if free else 1e300
+    pl = v if v < pl else pl
+    return dp, pm, pl
+
+
 @njit(cache=True, fastmath=_FM)
 def _rb_row(pc, po, aE, aW, aN, aS, idg, q, b, e0, w0, bn, bs, count, omega):
     """Relax ``count`` nodes of one colour in one row; unsigned offsets so that the compiler sees unit
@@ -397,13 +409,7 @@ def _rb_row_check(pc, po, aE, aW, aN, aS, idg, q, b, e0, w0, bn, bs, count, omeg
         pk = pc[k]
         pn = _relaxed(pk, snb, idg[k], q[k], omega)
         pc[k] = pn
-        d = abs(pn - pk)
-        dp = d if d > dp else dp
-        free = idg[k] > 0.0
-        v = pn if free else 0.0
-        pm = v if v > pm else pm
-        v = pn if free else 1e300
-        pl = v if v < pl else pl
+        dp, pm, pl = _measured(dp, pm, pl, pk, pn, idg[k] > 0.0)
     acc[0] = dp
     acc[1] = pm
     acc[2] = pl
@@ -699,14 +705,9 @@ def _jfo_zebra_rows(ZS, b, bo, w, wo, n, c0, cnt, off_s, downstream, omega_p, om
             gn = (1.0 if full else gn) if fr else gk
             X[k] = pn
             Gf[k] = gn
-            d = abs(pn - pk)
-            dp = d if d > dp else dp
+            dp, pm, pl = _measured(dp, pm, pl, pk, pn, fr)
             d = abs(gn - gk)
             dg = d if d > dg else dg
-            v = pn if fr else 0.0
-            pm = v if v > pm else pm
-            v = pn if fr else 1e300
-            pl = v if v < pl else pl
     acc[0] = dp
     acc[1] = pm
     acc[2] = pl
@@ -721,8 +722,10 @@ def sor_jfo_zebra(P, G, mask, AE, AN, CE, TA, TB, ID, SW, p_supply, omega_p, ome
     balance, upwinded Couette fluxes, supply blend) and the same order along each row, node by node in
     the direction of the Couette flow, so that the fill is carried through a cavitated arc in one
     sweep; but the rows of one parity (odd, then even) are relaxed together: rows of one parity do not
-    touch each other, so their nodes at one angle are independent and the compiler keeps them in SIMD
-    lanes, where ``sor`` waits for each node's predecessor.  Rows side by side in per-parity arrays of
+    touch each other, so their nodes at one angle are independent and the processor overlaps their
+    updates, where ``sor`` waits for each node's predecessor (the loop stays scalar: the reductions of
+    the convergence measure keep the compiler from SIMD code; storing the changes instead and reducing
+    them apart was measured no faster).  Rows side by side in per-parity arrays of
     (n_phi, rows + 2) (a never-written padding column at either end); per-node constants of the update
     (alpha, 1/alpha, upwind factors, supply terms) are set up once.  Same convergence measure as
     ``sor``; ``ZS``: scratch of ``rb_scratch_size``."""
@@ -737,13 +740,9 @@ def sor_jfo_zebra(P, G, mask, AE, AN, CE, TA, TB, ID, SW, p_supply, omega_p, ome
     base = (0, N_Z_ARRAYS * n * wd[0])
     ZS[:N_Z_ARRAYS * n * (wd[0] + wd[1])] = 0.0
     for j in range(n_z):
-        c = j & 1
-        w = wd[c]
-        sz = n * w
-        b = base[c]
-        col = j // 2 + 1
+        k0, w, sz = _zebra_place(j, n, wd, base)
         for i in range(n):
-            k = b + i * w + col
+            k = k0 + i * w
             ZS[k + Z_P * sz] = P[j, i]
             ZS[k + Z_G * sz] = G[j, i]
             if 0 < j < n_z - 1 and mask[j, i] == FREE:
@@ -785,23 +784,23 @@ def sor_jfo_zebra(P, G, mask, AE, AN, CE, TA, TB, ID, SW, p_supply, omega_p, ome
             c0 = lo // 2 + 1
             _jfo_zebra_rows(ZS, base[c], base[1 - c], wd[c], wd[1 - c], n, c0, hi // 2 + 1 - c0 + 1,
                             0 if c == 1 else -1, downstream, omega_p, omega_g, acc)
-        dp, pm, pl, dg = acc[0], acc[1], acc[2], acc[3]
-        span = pm - pl if pm - pl > 1e-9 * pm else pm
-        change = dp / span if span > 0.0 else (0.0 if dp == 0.0 else 1.0)
-        if dg > change:
-            change = dg
+        change = max(_relative_change(acc), acc[3])
         if change <= tol:
             break
     for j in range(n_z):
-        c = j & 1
-        w = wd[c]
-        sz = n * w
-        b = base[c]
-        col = j // 2 + 1
+        k0, w, sz = _zebra_place(j, n, wd, base)
         for i in range(n):
-            P[j, i] = ZS[b + i * w + col + Z_P * sz]
-            G[j, i] = ZS[b + i * w + col + Z_G * sz]
+            P[j, i] = ZS[k0 + i * w + Z_P * sz]
+            G[j, i] = ZS[k0 + i * w + Z_G * sz]
     return it, change
+
+
+@njit(cache=True)
+def _zebra_place(j, n, wd, base):
+    """(index of node (j, 0) in its parity's first array, row width, array size) in ``sor_jfo_zebra``'s
+    storage; node (j, i) is i widths further."""
+    c = j & 1
+    return base[c] + j // 2 + 1, wd[c], n * wd[c]
 
 
 @njit(cache=True)
