@@ -12,8 +12,7 @@ import math
 import numpy as np
 
 from turbobearing.bearings.coupling import InputForceBearing
-from turbobearing.bearings.factory import build_bearing
-from turbobearing.bearings.floating_ring import FloatingRingBearing, steady_state
+from turbobearing.bearings.factory import build_bearings
 from turbobearing.errors import ParameterError
 from turbobearing.model.system_model import SystemModel
 from turbobearing.rotor import BeamRotor, build_rotor, craig_bampton
@@ -60,7 +59,7 @@ class AssembledSystem:
         if external_bearings:
             self.bearings = [InputForceBearing(s.name, s.node) for s in model.bearings]
         else:
-            self.bearings = [build_bearing(s, model.gravity, film) for s in model.bearings]
+            self.bearings = build_bearings(model, film)
         self.polar_inertia = rotor_polar_inertia(model.rotor)
         if self.profile.drive == "controller" and self.polar_inertia <= 0.0:
             raise ParameterError("a speed controller drive needs a rotor with polar inertia (bodies with polar_inertia_kgm2)")
@@ -118,12 +117,7 @@ class AssembledSystem:
         rot = self.rotor
         fixed = {}
         for i, b in enumerate(self.bearings):
-            st = b.initial_state(w0) if isinstance(b, FloatingRingBearing) else b.initial_state()
-            jpos = (0.0, 0.0)
-            if isinstance(b, FloatingRingBearing) and w0 > 0.0:
-                ss = steady_state(b, loads[i], w0)
-                st = ss.state
-                jpos = ss.journal
+            st, jpos = b.start_state(loads[i], w0)
             y[self.state_slice(i)] = st
             fixed[rot.dof(b.node, "x")] = jpos[0]
             fixed[rot.dof(b.node, "y")] = jpos[1]
