@@ -17,8 +17,9 @@ A_VTX/VTY  tilt rates (rad/s)
 A_ALPHA_*  rotation angles of the inner / outer member (rad): where their grooves, holes and maps are
 A_DT       time step for the transient mass-conserving model (s); 0 = quasi-steady
 A_CALLS    calls so far, A_SWEEPS solver sweeps so far, A_HITS calls answered from the memo, A_NEAR
-           calls answered as a near call (below), A_NEAR_SWEEPS their sweeps, A_REFINE reference
-           refinements (counters the kernel increments; for benchmarks)
+           calls solved as near calls (below), A_NEAR_SWEEPS their sweeps, A_REFINE reference
+           refinements, A_SCALED near calls answered along an earlier one's direction (counters the
+           kernel increments; for benchmarks)
 A_MEMO     1 when the memo below holds the inputs and outputs of the last solve (0 after ``commit``)
 =========  ==================================================================================
 
@@ -35,7 +36,9 @@ force itself to far fewer digits.  So a call is solved to ``tol_far`` and become
 unless it is *near* the reference (every input within ``NEAR`` of the reference's, relative to its
 scale: clearance for positions, clearance times surface speed for velocities, ...).  A near call is
 solved to ``tol`` from the reference solution refined to ``tol`` (refined once, at the first near
-call) and answered as the reference's outputs plus the change between the two refined solutions.  The
+call) and answered as the reference's outputs plus the change between the two refined solutions; a
+near call whose input change is a multiple of an earlier near call's (a journal and a ring position
+move an inner film's eccentricity alike) is answered by scaling that call's change, without a solve.  The
 outputs are then one smooth function of the inputs around the reference, with the reference's error
 (of order ``tol_far``) as a constant offset that cancels in every difference quotient.  With
 ``tol_far = tol`` (the default) every call is solved alike.
@@ -62,29 +65,37 @@ from turbobearing.film.geometry import OUTER, FilmGeometry, Grid, _surface, chec
 from turbobearing.film.kinematics import TWO_PI, film_power, line_of_centres
 from turbobearing.film.loads import integrate
 from turbobearing.film.reynolds import (
-    MODEL_JFO, MODEL_REYNOLDS, coefficients, optimal_omega, rb_scratch_size, set_boundaries, sor, sor_red_black, streamer_fill,
-    supply_injection,
+    MODEL_JFO, MODEL_REYNOLDS, coefficients, optimal_omega, rb_scratch_size, set_boundaries, sor, sor_jfo_zebra, sor_red_black,
+    streamer_fill, supply_injection,
 )
 from turbobearing.film.roughness import N_ROUGH, R_SIGMA, pack_roughness
 from turbobearing.film.thickness import circumferential_groove_rows, film_field, z_nodes
 
 # settings vector prm[0]
 (F_MODEL, F_P_CAV, F_TOL, F_MAX_ITER, F_OMEGA_P, F_OMEGA_G, F_H_FLOOR, F_FULL_SHEAR, F_MAP_SURF, F_TOL_FAR,
- F_CONTACT) = range(11)
+ F_SOLVER, F_CONTACT) = range(12)
+SOLVERS = ("ordered", "natural")  # F_SOLVER: red-black (Reynolds) / zebra (JFO) sweeps, or reynolds.sor for both
 N_SETTINGS = F_CONTACT + N_CONTACT
 # aux vector ws[-1]
 (A_TX, A_TY, A_VTX, A_VTY, A_ALPHA_IN, A_ALPHA_OUT, A_DT, A_MOLD_OK, A_CALLS, A_SWEEPS, A_HITS, A_MEMO, A_NEAR,
- A_NEAR_SWEEPS, A_REFINE, A_REF, A_REF_TIGHT) = range(17)
+ A_NEAR_SWEEPS, A_REFINE, A_REF, A_REF_TIGHT, A_FEAT, A_FEAT_AI, A_FEAT_AO, A_FEAT_D, A_FEAT_L, A_NSLOT,
+ A_SCALED) = range(24)
 # key of a call: ex, ey, vex, vey, w_in, w_out, D, L, c, mu, p_s, then aux[A_TX:A_DT + 1]
 (K_EX, K_EY, K_VX, K_VY, K_WI, K_WO, K_D, K_L, K_C, K_MU, K_PS, K_TX, K_TY, K_VTX, K_VTY, K_AI, K_AO,
  K_DT) = range(18)
 N_MEMO_KEY = 18
-A_MEMO_KEY = 17
+A_MEMO_KEY = A_SCALED + 1
 A_MEMO_OUT = A_MEMO_KEY + N_MEMO_KEY
 A_REF_KEY = A_MEMO_OUT + o.N_OUT  # the reference call (see "Two tolerances"): its key,
 A_REF_OUT = A_REF_KEY + N_MEMO_KEY  # its outputs at tol_far
 A_REF_OUT_T = A_REF_OUT + o.N_OUT  # and at tol
-N_AUX = A_REF_OUT_T + o.N_OUT
+# near calls of the present reference: normalised input change and outputs of each (a near call along the
+# direction of an earlier one is answered by scaling that one's change: a journal and a ring position
+# move the inner film's eccentricity alike)
+N_SLOTS = 24
+A_SLOTS = A_REF_OUT_T + o.N_OUT
+SLOT = N_MEMO_KEY + o.N_OUT
+N_AUX = A_SLOTS + N_SLOTS * SLOT
 # workspace tuple positions
 (W_P, W_G, W_MOLD, W_H, W_HT, W_HB, W_MASK, W_AE, W_AN, W_CE, W_TA, W_TB, W_ID, W_RR, W_F, W_AUX, W_SW, W_RB, W_PREF,
  W_GREF) = range(20)
@@ -95,16 +106,21 @@ NEAR = 1e-5
 NEAR_ANGLE = 0.02
 # outputs that are answered as the reference's plus the change (the others: geometry, places, counts)
 _SHIFTED = (o.FX, o.FY, o.T_INNER, o.T_OUTER, o.Q_SIDE, o.Q_IN, o.P_MAX, o.POWER, o.CAV_FRAC, o.F_CONTACT, o.MX, o.MY)
+_DISCRETE = np.zeros(o.N_OUT, dtype=np.bool_)  # outputs not scaled along a direction: places, flags, counts
+_DISCRETE[[o.PHI_PMAX, o.Z_PMAX, o.PHI_HMIN, o.CONTACT, o.N_ITER, o.RESIDUAL]] = True
+PARALLEL = 1e-6  # a near call is along an earlier one's direction when it differs from it by less than this
 
 
 def pack_reynolds(geometry: FilmGeometry, grid: Grid = Grid(), cavitation="reynolds", p_cav=0.0, tol=1e-6,
                   max_iter=20000, omega=None, omega_fill=1.0, h_floor=1e-3, full_film_shear=False,
-                  roughness=None, contact=None, long_bearing=False, tol_far=None):
+                  roughness=None, contact=None, long_bearing=False, tol_far=None, solver="ordered"):
     """Validate and pack a film for ``reynolds_film``; returns ``(prm, ws)``.
 
     cavitation: 'reynolds' | 'jfo'.  p_cav: cavitation pressure, gauge (Pa), <= 0.  tol: convergence
     tolerance (relative change per sweep).  tol_far: tolerance of the calls that are not near the
-    reference call (module docstring; None = tol).  omega: SOR factor (None = from the grid).  h_floor:
+    reference call (module docstring; None = tol).  solver: 'ordered' (red-black sweeps for the Reynolds
+    model, zebra row order for JFO, SIMD code) or 'natural' (``reynolds.sor``, the general sweep; same
+    solution).  omega: SOR factor (None = from the grid).  h_floor:
     smallest gap used in the flow terms, as a fraction of c (the film does not fail when it closes).
     full_film_shear: shear over the whole film as if filled (Raimondi & Boyd convention) instead of
     the fill ratio.  roughness: ``roughness.pack_roughness(...)`` (Patir–Cheng), contact:
@@ -119,15 +135,18 @@ def pack_reynolds(geometry: FilmGeometry, grid: Grid = Grid(), cavitation="reyno
     fp[F_P_CAV] = check_range("p_cav (cavitation pressure)", p_cav, -1.0e5, 0.0, unit=" Pa")
     fp[F_TOL] = check_range("tol", tol, 0.0, 1e-2, lo_inclusive=False)
     fp[F_TOL_FAR] = tol if tol_far is None else check_range("tol_far", tol_far, tol, 1e-2)
+    if solver not in SOLVERS:
+        raise ParameterError(f"solver must be one of {', '.join(SOLVERS)}, got {solver!r}")
+    fp[F_SOLVER] = SOLVERS.index(solver)
     fp[F_MAX_ITER] = int(check_range("max_iter", max_iter, 1, 1e7))
     n, m = grid.n_phi, grid.n_z
     theta = np.arange(n) * (TWO_PI / n)
     ag, cg, sh = pack_features(geometry)
     if omega is None:
         rows = circumferential_groove_rows(cg, z_nodes(m)) if m > 1 else ()
+        # also for the mass-conserving model: its old cap at 1.7 took 1.5-1.9 times the sweeps of this factor
+        # on fed films (feed holes, grooves; 121 x 21) and did not make the full/cavitated switching safer
         omega = optimal_omega(n, m, L / D, long_bearing, supply_rows=rows)
-        if cavitation == "jfo":
-            omega = min(omega, 1.7)  # the full/cavitated switching tolerates less over-relaxation
     fp[F_OMEGA_P] = check_range("omega (SOR factor)", omega, 0.0, 2.0, lo_inclusive=False, hi_inclusive=False)
     fp[F_OMEGA_G] = check_range("omega_fill", omega_fill, 0.0, 1.0, lo_inclusive=False)
     fp[F_H_FLOOR] = check_range("h_floor", h_floor, 0.0, 0.1, lo_inclusive=False)
@@ -202,20 +221,49 @@ def _memo_key(ex, ey, vex, vey, w_in, w_out, D, L, c, mu, p_s, aux, key):
 
 
 @njit(cache=True)
-def _near(key, aux, n_phi):
-    """Is the call ``key`` near the reference call (module docstring)?"""
+def _near(key, aux, n_phi, delta):
+    """Is the call ``key`` near the reference call (module docstring)?  ``delta``: its change from the
+    reference in units of NEAR times each input's scale."""
     r = aux[A_REF_KEY:A_REF_KEY + N_MEMO_KEY]
     c = abs(r[K_C])
     w = abs(r[K_WI]) + abs(r[K_WO]) + math.hypot(r[K_VX], r[K_VY]) / c
     R = 0.5 * abs(r[K_D])
     tilt = c / abs(r[K_L])
+    da = NEAR_ANGLE * TWO_PI / n_phi / NEAR
     scale = (c, c, c * w, c * w, w, w, abs(r[K_D]), abs(r[K_L]), c, abs(r[K_MU]),
-             abs(r[K_PS]) + abs(r[K_MU]) * (R / c) ** 2 * w, tilt, tilt, tilt * w, tilt * w)
-    for k in range(K_AI):
-        if not abs(key[k] - r[k]) <= NEAR * scale[k]:
-            return False
-    da = NEAR_ANGLE * TWO_PI / n_phi
-    return abs(key[K_AI] - r[K_AI]) <= da and abs(key[K_AO] - r[K_AO]) <= da and abs(key[K_DT] - r[K_DT]) <= NEAR * abs(r[K_DT])
+             abs(r[K_PS]) + abs(r[K_MU]) * (R / c) ** 2 * w, tilt, tilt, tilt * w, tilt * w, da, da, abs(r[K_DT]))
+    near = True
+    for k in range(N_MEMO_KEY):
+        d = key[k] - r[k]
+        delta[k] = d / (NEAR * scale[k]) if d != 0.0 else 0.0
+        if not abs(d) <= NEAR * scale[k]:
+            near = False
+    return near
+
+
+@njit(cache=True)
+def _along_slot(delta, aux):
+    """(slot, factor) of an earlier near call of this reference whose change ``delta`` is a multiple of, or
+    (-1, 0)."""
+    big = 0
+    for k in range(N_MEMO_KEY):
+        if abs(delta[k]) > abs(delta[big]):
+            big = k
+    if delta[big] == 0.0:
+        return -1, 0.0
+    for s in range(int(aux[A_NSLOT])):
+        d0 = aux[A_SLOTS + s * SLOT:A_SLOTS + s * SLOT + N_MEMO_KEY]
+        if d0[big] == 0.0:
+            continue
+        lam = delta[big] / d0[big]
+        ok = True
+        for k in range(N_MEMO_KEY):
+            if abs(delta[k] - lam * d0[k]) > PARALLEL * abs(delta[big]):
+                ok = False
+                break
+        if ok:
+            return s, lam
+    return -1, 0.0
 
 
 @njit(cache=True, nogil=True)
@@ -232,9 +280,17 @@ def _solve(key, tol, prm, ws, out):
     eps, cp, sp, eps_dot, eps_psi_dot = line_of_centres(ex, ey, vex, vey, c)
     psi_dot = eps_psi_dot / eps if eps > 1e-6 else 0.0
     omega_f = psi_dot if (model == MODEL_JFO and not transient) else 0.0
+    # the features (holes, grooves, maps) depend on the member angles, D and L only
+    keep = (aux[A_FEAT] == 1.0 and aux[A_FEAT_AI] == key[K_AI] and aux[A_FEAT_AO] == key[K_AO] and aux[A_FEAT_D] == D
+            and aux[A_FEAT_L] == L)
     film_field(ex, ey, vex, vey, key[K_TX], key[K_TY], key[K_VTX], key[K_VTY], c, D, L, key[K_AI],
                key[K_AO], w_in, w_out, omega_f, cos_t, sin_t, zeta, ag, cg, sh, hmap,
-               int(fp[F_MAP_SURF]), H, Ht, mask, F, SW)
+               int(fp[F_MAP_SURF]), H, Ht, mask, F, SW, keep)
+    aux[A_FEAT] = 1.0
+    aux[A_FEAT_AI] = key[K_AI]
+    aux[A_FEAT_AO] = key[K_AO]
+    aux[A_FEAT_D] = D
+    aux[A_FEAT_L] = L
     s_hat = rough[R_SIGMA] / c
     if transient and aux[A_MOLD_OK] == 0.0:
         # no history yet: start from a full film of the present shape
@@ -252,8 +308,12 @@ def _solve(key, tol, prm, ws, out):
     p_cav = fp[F_P_CAV]
     p_sup = (p_s - p_cav) / psc
     set_boundaries(P, G, mask, -p_cav / psc, p_sup)
-    if model == MODEL_REYNOLDS and n_z > 2:
+    ordered = fp[F_SOLVER] == 0.0 and n_z > 2
+    if ordered and model == MODEL_REYNOLDS:
         iters, change = sor_red_black(P, mask, AE, AN, ID, RR, SW, p_sup, fp[F_OMEGA_P], tol, int(fp[F_MAX_ITER]), RB)
+    elif ordered:
+        iters, change = sor_jfo_zebra(P, G, mask, AE, AN, CE, TA, TB, ID, SW, p_sup, fp[F_OMEGA_P], fp[F_OMEGA_G], tol,
+                                      int(fp[F_MAX_ITER]), RB)
     else:
         iters, change = sor(P, G, mask, AE, AN, CE, TA, TB, ID, RR, SW, p_sup, model, fp[F_OMEGA_P], fp[F_OMEGA_G],
                             tol, int(fp[F_MAX_ITER]))
@@ -301,7 +361,19 @@ def reynolds_film(ex, ey, vex, vey, w_in, w_out, D, L, c, mu, p_s, prm, ws, out)
             return
     tol = fp[F_TOL]
     two_tol = fp[F_TOL_FAR] > tol
-    if two_tol and aux[A_REF] == 1.0 and _near(key, aux, P.shape[1]):
+    delta = np.empty(N_MEMO_KEY)
+    if two_tol and aux[A_REF] == 1.0 and _near(key, aux, P.shape[1], delta):
+        s, lam = _along_slot(delta, aux)
+        if s >= 0:
+            sl = A_SLOTS + s * SLOT + N_MEMO_KEY
+            for k in range(o.N_OUT):
+                out[k] = aux[sl + k]
+                if not _DISCRETE[k]:
+                    out[k] = aux[A_REF_OUT + k] + lam * (aux[sl + k] - aux[A_REF_OUT + k])
+            out[o.N_ITER] = 0.0
+            aux[A_SCALED] += 1.0
+            _remember(key, out, aux)
+            return
         if aux[A_REF_TIGHT] == 0.0:
             # refine the reference once, from its own solution
             P[:, :] = PREF
@@ -320,6 +392,11 @@ def reynolds_film(ex, ey, vex, vey, w_in, w_out, D, L, c, mu, p_s, prm, ws, out)
             out[k] += aux[A_REF_OUT + k] - aux[A_REF_OUT_T + k]
         aux[A_NEAR] += 1.0
         aux[A_NEAR_SWEEPS] += out[o.N_ITER]
+        ns = int(aux[A_NSLOT])
+        if ns < N_SLOTS:
+            aux[A_SLOTS + ns * SLOT:A_SLOTS + ns * SLOT + N_MEMO_KEY] = delta
+            aux[A_SLOTS + ns * SLOT + N_MEMO_KEY:A_SLOTS + (ns + 1) * SLOT] = out
+            aux[A_NSLOT] = ns + 1
     else:
         _solve(key, fp[F_TOL_FAR], prm, ws, out)
         if two_tol:
@@ -329,6 +406,13 @@ def reynolds_film(ex, ey, vex, vey, w_in, w_out, D, L, c, mu, p_s, prm, ws, out)
             aux[A_REF_OUT:A_REF_OUT + o.N_OUT] = out
             aux[A_REF] = 1.0
             aux[A_REF_TIGHT] = 0.0
+            aux[A_NSLOT] = 0.0
+    _remember(key, out, aux)
+
+
+@njit(cache=True)
+def _remember(key, out, aux):
+    """The memo: inputs and outputs of this call."""
     for k in range(N_MEMO_KEY):
         aux[A_MEMO_KEY + k] = key[k]
     for k in range(o.N_OUT):

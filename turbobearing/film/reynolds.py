@@ -340,10 +340,18 @@ def sor(P, G, mask, AE, AN, CE, TA, TB, ID, RR, SW, p_supply, model, omega_p, om
 N_RB_ARRAYS = 14  # p, aE, aW, aN, aS, 1/diag (blended), offset (blended), each for 2 colours
 
 
+# mass-conserving zebra sweep: per row parity an (n_phi, rows + 2) array of each: P, g, AE east, AE west,
+# AN north, AN south, (1 - w)/diag, alpha, 1/alpha, east and west upwind Couette factors, TB, supply
+# terms of the full and the cavitated update, free-node flag
+(Z_P, Z_G, Z_AEE, Z_AEW, Z_ANN, Z_ANS, Z_IDG, Z_AL, Z_IAL, Z_GE, Z_GW, Z_TB, Z_WPS, Z_SRC, Z_FR) = range(15)
+N_Z_ARRAYS = 15
+
+
 @njit(cache=True)
 def rb_scratch_size(n_phi, n_z):
-    """Length of the scratch vector ``sor_red_black`` works in (two colours, then the seam column)."""
-    return N_RB_ARRAYS * n_z * (n_phi // 2) + 7 * n_z
+    """Length of the scratch vector ``sor_red_black`` (two colours, then the seam column) and
+    ``sor_jfo_zebra`` (two row parities) work in."""
+    return max(N_RB_ARRAYS * n_z * (n_phi // 2) + 7 * n_z, N_Z_ARRAYS * n_phi * (n_z + 4))
 
 
 @njit(cache=True)
@@ -363,6 +371,18 @@ def _relaxed(pk, snb, idg, q, omega):
     in numba's IR, so the unit-stride rows keep their vectorisation and the callers' fastmath flags."""
     pn = pk + omega * (snb * idg - q - pk)
     return 0.0 if pn < 0.0 else pn
+
+
+@njit(inline="always")
+def _measured(dp, pm, pl, pk, pn, free):
+    """Convergence bookkeeping of one node update: largest change, range of the free-node pressures."""
+    d = abs(pn - pk)
+    dp = d if d > dp else dp
+    v = pn if free else 0.0
+    pm = v if v > pm else pm
+    v = pn if free else 1e300
+    pl = v if v < pl else pl
+    return dp, pm, pl
 
 
 @njit(cache=True, fastmath=_FM)
@@ -389,13 +409,7 @@ def _rb_row_check(pc, po, aE, aW, aN, aS, idg, q, b, e0, w0, bn, bs, count, omeg
         pk = pc[k]
         pn = _relaxed(pk, snb, idg[k], q[k], omega)
         pc[k] = pn
-        d = abs(pn - pk)
-        dp = d if d > dp else dp
-        free = idg[k] > 0.0
-        v = pn if free else 0.0
-        pm = v if v > pm else pm
-        v = pn if free else 1e300
-        pl = v if v < pl else pl
+        dp, pm, pl = _measured(dp, pm, pl, pk, pn, idg[k] > 0.0)
     acc[0] = dp
     acc[1] = pm
     acc[2] = pl
@@ -458,6 +472,141 @@ def _scatter_row(Pf, RB, k, b, hw):
 
 
 @njit(cache=True)
+def _rb_gather_row(P, mask, AE, AN, ID, RR, SW, psup, RB, j):
+    """Row j of P and of the per-node coefficients into the colour-contiguous storage of ``sor_red_black``
+    (both colours and, with n odd, the seam node)."""
+    n_z, n = P.shape
+    hw = n // 2
+    sz = n_z * hw
+    Pf = P.reshape(-1)
+    for c in range(2):
+        i0 = (j + c) & 1
+        k = c * sz + j * hw
+        if 0 < j < n_z - 1:
+            _gather_row(RB, k, Pf, AE.reshape(-1), AN.reshape(-1), ID.reshape(-1), RR.reshape(-1), SW.reshape(-1),
+                        mask.reshape(-1), j * n, i0, hw, n, psup, sz)
+        else:
+            for m in range(hw):
+                RB[k + m] = P[j, i0 + 2 * m]
+                for f in range(1, 7):
+                    RB[2 * f * sz + k + m] = 0.0
+                RB[12 * sz + k + m] = -P[j, i0 + 2 * m]
+    if n % 2 == 1:
+        # the seam column with its coefficients, in the scratch after the two colours
+        base = N_RB_ARRAYS * sz
+        RB[base + j] = P[j, n - 1]
+        if 0 < j < n_z - 1:
+            RB[base + n_z + j] = AE[j, n - 1]
+            RB[base + 2 * n_z + j] = AE[j, n - 2]
+            RB[base + 3 * n_z + j] = AN[j, n - 1]
+            RB[base + 4 * n_z + j] = AN[j - 1, n - 1]
+            RB[base + 5 * n_z + j], RB[base + 6 * n_z + j] = _node_coefficients(P, mask, ID, RR, SW, psup, j, n - 1)
+
+
+@njit(cache=True)
+def _rb_scatter(P, RB):
+    """The pressures in the colour-contiguous storage back into P."""
+    n_z, n = P.shape
+    hw = n // 2
+    sz = n_z * hw
+    if n % 2 == 1:
+        base = N_RB_ARRAYS * sz
+        for j in range(n_z):
+            P[j, n - 1] = RB[base + j]
+    Pf = P.reshape(-1)
+    for c in range(2):
+        for j in range(n_z):
+            _scatter_row(Pf, RB, c * sz + j * hw, j * n + ((j + c) & 1), hw)
+
+
+@njit(cache=True)
+def _rb_sweep(RB, n_z, n, omega, check, acc):
+    """One red-black sweep (both colours, then the seam column) in the storage of ``sor_red_black``; with
+    ``check`` it gathers the largest change and the range of the free-node pressures into acc."""
+    hw = n // 2
+    odd = n % 2 == 1
+    sz = n_z * hw
+    base = N_RB_ARRAYS * sz
+    p_seam = RB[base:base + n_z]
+    s_e = RB[base + n_z:base + 2 * n_z]
+    s_w = RB[base + 2 * n_z:base + 3 * n_z]
+    s_n = RB[base + 3 * n_z:base + 4 * n_z]
+    s_s = RB[base + 4 * n_z:base + 5 * n_z]
+    s_idg = RB[base + 5 * n_z:base + 6 * n_z]
+    s_q = RB[base + 6 * n_z:base + 7 * n_z]
+    for c in range(2):
+        pc = RB[c * sz:(c + 1) * sz]
+        po = RB[(1 - c) * sz:(2 - c) * sz]
+        aE = RB[(2 + c) * sz:(3 + c) * sz]
+        aW = RB[(4 + c) * sz:(5 + c) * sz]
+        aN = RB[(6 + c) * sz:(7 + c) * sz]
+        aS = RB[(8 + c) * sz:(9 + c) * sz]
+        idg = RB[(10 + c) * sz:(11 + c) * sz]
+        q = RB[(12 + c) * sz:(13 + c) * sz]
+        for j in range(1, n_z - 1):
+            i0 = (j + c) & 1
+            b = j * hw
+            # the unit-stride run: all nodes but the one at the seam
+            m0 = 1 if i0 == 0 else 0
+            ub = uint64(b + m0)
+            ue = uint64(b + m0 + i0)
+            uw = uint64(b + m0 + i0 - 1)
+            un = uint64(b + hw + m0)
+            us = uint64(b - hw + m0)
+            if check:
+                _rb_row_check(pc, po, aE, aW, aN, aS, idg, q, ub, ue, uw, un, us, hw - 1, omega, acc)
+            else:
+                _rb_row(pc, po, aE, aW, aN, aS, idg, q, ub, ue, uw, un, us, hw - 1, omega)
+            # the seam node of this row and colour
+            if i0 == 0:
+                k = uint64(b)
+                wrap = p_seam[j] if odd else po[k + uint64(hw - 1)]
+                snb = aE[k] * po[k] + aW[k] * wrap
+            else:
+                k = uint64(b + hw - 1)
+                wrap = p_seam[j] if odd else po[uint64(b)]
+                snb = aE[k] * wrap + aW[k] * po[k]
+            snb += aN[k] * po[k + uint64(hw)] + aS[k] * po[k - uint64(hw)]
+            pk = pc[k]
+            pn = _relaxed(pk, snb, idg[k], q[k], omega)
+            pc[k] = pn
+            if check:
+                _track(pk, pn, idg[k], acc)
+    if odd:
+        # seam column n - 1, sequential along z: west (j, n - 2) is the last node of its colour,
+        # east (j, 0) the first of its colour
+        for j in range(1, n_z - 1):
+            pw = RB[((n - 2 + j) & 1) * sz + j * hw + hw - 1]
+            pe = RB[(j & 1) * sz + j * hw]
+            snb = s_e[j] * pe + s_w[j] * pw + s_n[j] * p_seam[j + 1] + s_s[j] * p_seam[j - 1]
+            pk = p_seam[j]
+            pn = _relaxed(pk, snb, s_idg[j], s_q[j], omega)
+            p_seam[j] = pn
+            if check:
+                _track(pk, pn, s_idg[j], acc)
+
+
+@njit(cache=True)
+def _relative_change(acc):
+    """Largest change relative to the range of the free-node pressures (acc from a check sweep)."""
+    dp, pm, pl = acc[0], acc[1], acc[2]
+    span = pm - pl if pm - pl > 1e-9 * pm else pm
+    return dp / span if span > 0.0 else (0.0 if dp == 0.0 else 1.0)
+
+
+@njit(cache=True)
+def _next_check(it, change, it_prev, change_prev, tol):
+    """Sweep of the next convergence check: after as many sweeps as the geometric rate between the last
+    two checks says are still needed (at least 2, at most 24; 4 after the first check)."""
+    jump = 4
+    if it_prev > 0 and 0.0 < change < change_prev:
+        rate = math.log(change / change_prev) / (it - it_prev)  # < 0
+        need = math.log(tol / change) / rate
+        jump = 24 if need > 24.0 else (2 if need < 2.0 else int(math.ceil(need)))
+    return it + jump
+
+
+@njit(cache=True)
 def sor_red_black(P, mask, AE, AN, ID, RR, SW, p_supply, omega, tol, max_iter, RB):
     """Projected red-black SOR of the Reynolds model (n_z >= 3); returns (iterations, final change).
 
@@ -477,43 +626,9 @@ def sor_red_black(P, mask, AE, AN, ID, RR, SW, p_supply, omega, tol, max_iter, R
     first or last node.
     """
     n_z, n = P.shape
-    hw = n // 2
-    odd = n % 2 == 1
-    sz = n_z * hw
     psup = max(p_supply, 0.0)
-    # gather: pressures and per-node coefficients into colour-contiguous storage
-    Pf = P.reshape(-1)
-    for c in range(2):
-        for j in range(n_z):
-            i0 = (j + c) & 1
-            k = c * sz + j * hw
-            if 0 < j < n_z - 1:
-                _gather_row(RB, k, Pf, AE.reshape(-1), AN.reshape(-1), ID.reshape(-1), RR.reshape(-1), SW.reshape(-1),
-                            mask.reshape(-1), j * n, i0, hw, n, psup, sz)
-            else:
-                for m in range(hw):
-                    RB[k + m] = P[j, i0 + 2 * m]
-                    for f in range(1, 7):
-                        RB[2 * f * sz + k + m] = 0.0
-                    RB[12 * sz + k + m] = -P[j, i0 + 2 * m]
-    # the seam column (n odd) with its coefficients, in the scratch after the two colours
-    base = N_RB_ARRAYS * sz
-    p_seam = RB[base:base + n_z]
-    s_e = RB[base + n_z:base + 2 * n_z]
-    s_w = RB[base + 2 * n_z:base + 3 * n_z]
-    s_n = RB[base + 3 * n_z:base + 4 * n_z]
-    s_s = RB[base + 4 * n_z:base + 5 * n_z]
-    s_idg = RB[base + 5 * n_z:base + 6 * n_z]
-    s_q = RB[base + 6 * n_z:base + 7 * n_z]
-    if odd:
-        for j in range(n_z):
-            p_seam[j] = P[j, n - 1]
-            if 0 < j < n_z - 1:
-                s_e[j] = AE[j, n - 1]
-                s_w[j] = AE[j, n - 2]
-                s_n[j] = AN[j, n - 1]
-                s_s[j] = AN[j - 1, n - 1]
-                s_idg[j], s_q[j] = _node_coefficients(P, mask, ID, RR, SW, psup, j, n - 1)
+    for j in range(n_z):
+        _rb_gather_row(P, mask, AE, AN, ID, RR, SW, psup, RB, j)
     acc = np.zeros(3)
     it = 0
     change = 1.0
@@ -525,78 +640,167 @@ def sor_red_black(P, mask, AE, AN, ID, RR, SW, p_supply, omega, tol, max_iter, R
         acc[0] = 0.0
         acc[1] = 0.0
         acc[2] = 1e300
-        for c in range(2):
-            pc = RB[c * sz:(c + 1) * sz]
-            po = RB[(1 - c) * sz:(2 - c) * sz]
-            aE = RB[(2 + c) * sz:(3 + c) * sz]
-            aW = RB[(4 + c) * sz:(5 + c) * sz]
-            aN = RB[(6 + c) * sz:(7 + c) * sz]
-            aS = RB[(8 + c) * sz:(9 + c) * sz]
-            idg = RB[(10 + c) * sz:(11 + c) * sz]
-            q = RB[(12 + c) * sz:(13 + c) * sz]
-            for j in range(1, n_z - 1):
-                i0 = (j + c) & 1
-                b = j * hw
-                # the unit-stride run: all nodes but the one at the seam
-                m0 = 1 if i0 == 0 else 0
-                ub = uint64(b + m0)
-                ue = uint64(b + m0 + i0)
-                uw = uint64(b + m0 + i0 - 1)
-                un = uint64(b + hw + m0)
-                us = uint64(b - hw + m0)
-                if check:
-                    _rb_row_check(pc, po, aE, aW, aN, aS, idg, q, ub, ue, uw, un, us, hw - 1, omega, acc)
-                else:
-                    _rb_row(pc, po, aE, aW, aN, aS, idg, q, ub, ue, uw, un, us, hw - 1, omega)
-                # the seam node of this row and colour
-                if i0 == 0:
-                    k = uint64(b)
-                    wrap = p_seam[j] if odd else po[k + uint64(hw - 1)]
-                    snb = aE[k] * po[k] + aW[k] * wrap
-                else:
-                    k = uint64(b + hw - 1)
-                    wrap = p_seam[j] if odd else po[uint64(b)]
-                    snb = aE[k] * wrap + aW[k] * po[k]
-                snb += aN[k] * po[k + uint64(hw)] + aS[k] * po[k - uint64(hw)]
-                pk = pc[k]
-                pn = _relaxed(pk, snb, idg[k], q[k], omega)
-                pc[k] = pn
-                if check:
-                    _track(pk, pn, idg[k], acc)
-        if odd:
-            # seam column n - 1, sequential along z: west (j, n - 2) is the last node of its colour,
-            # east (j, 0) the first of its colour
-            for j in range(1, n_z - 1):
-                pw = RB[((n - 2 + j) & 1) * sz + j * hw + hw - 1]
-                pe = RB[(j & 1) * sz + j * hw]
-                snb = s_e[j] * pe + s_w[j] * pw + s_n[j] * p_seam[j + 1] + s_s[j] * p_seam[j - 1]
-                pk = p_seam[j]
-                pn = _relaxed(pk, snb, s_idg[j], s_q[j], omega)
-                p_seam[j] = pn
-                if check:
-                    _track(pk, pn, s_idg[j], acc)
+        _rb_sweep(RB, n_z, n, omega, check, acc)
         if check:
-            dp, pm, pl = acc[0], acc[1], acc[2]
-            span = pm - pl if pm - pl > 1e-9 * pm else pm
-            change = dp / span if span > 0.0 else (0.0 if dp == 0.0 else 1.0)
+            change = _relative_change(acc)
             if change <= tol:
                 break
-            jump = 4
-            if it_prev > 0 and 0.0 < change < change_prev:
-                rate = math.log(change / change_prev) / (it - it_prev)  # < 0
-                need = math.log(tol / change) / rate
-                jump = 24 if need > 24.0 else (2 if need < 2.0 else int(math.ceil(need)))
+            next_check = _next_check(it, change, it_prev, change_prev, tol)
             it_prev = it
             change_prev = change
-            next_check = it + jump
-    # scatter back
-    if odd:
-        for j in range(n_z):
-            P[j, n - 1] = p_seam[j]
-    for c in range(2):
-        for j in range(n_z):
-            _scatter_row(Pf, RB, c * sz + j * hw, j * n + ((j + c) & 1), hw)
+    _rb_scatter(P, RB)
     return it, change
+
+
+@njit(cache=True, fastmath=_FM)
+def _jfo_zebra_rows(ZS, b, bo, w, wo, n, c0, cnt, off_s, downstream, omega_p, omega_g, acc):
+    """One pass of ``sor_jfo_zebra`` over the rows of one parity (columns c0 .. c0 + cnt of its arrays at
+    ZS[b ...], the other parity's at ZS[bo ...]), node by node in the flow direction, all rows at once."""
+    sz = n * w
+    szo = n * wo
+    X = ZS[b + Z_P * sz:b + (Z_P + 1) * sz]
+    Gf = ZS[b + Z_G * sz:b + (Z_G + 1) * sz]
+    AEE = ZS[b + Z_AEE * sz:b + (Z_AEE + 1) * sz]
+    AEW = ZS[b + Z_AEW * sz:b + (Z_AEW + 1) * sz]
+    ANN = ZS[b + Z_ANN * sz:b + (Z_ANN + 1) * sz]
+    ANS = ZS[b + Z_ANS * sz:b + (Z_ANS + 1) * sz]
+    IDG = ZS[b + Z_IDG * sz:b + (Z_IDG + 1) * sz]
+    AL = ZS[b + Z_AL * sz:b + (Z_AL + 1) * sz]
+    IAL = ZS[b + Z_IAL * sz:b + (Z_IAL + 1) * sz]
+    GE = ZS[b + Z_GE * sz:b + (Z_GE + 1) * sz]
+    GW = ZS[b + Z_GW * sz:b + (Z_GW + 1) * sz]
+    TBv = ZS[b + Z_TB * sz:b + (Z_TB + 1) * sz]
+    WPS = ZS[b + Z_WPS * sz:b + (Z_WPS + 1) * sz]
+    SRC = ZS[b + Z_SRC * sz:b + (Z_SRC + 1) * sz]
+    FR = ZS[b + Z_FR * sz:b + (Z_FR + 1) * sz]
+    Xo = ZS[bo + Z_P * szo:bo + (Z_P + 1) * szo]
+    dp = acc[0]
+    pm = acc[1]
+    pl = acc[2]
+    dg = acc[3]
+    uw = uint64(w)
+    for ii in range(n):
+        i = ii if downstream else n - 1 - ii
+        iw = i - 1 if i > 0 else n - 1
+        ie = i + 1 if i < n - 1 else 0
+        k0 = uint64(i) * uw + uint64(c0)
+        kw0 = uint64(iw) * uw + uint64(c0)
+        ke0 = uint64(ie) * uw + uint64(c0)
+        ks0 = uint64(i) * uint64(wo) + uint64(c0 + off_s)
+        for m in range(cnt):
+            um = uint64(m)
+            k = k0 + um
+            ks = ks0 + um
+            pk = X[k]
+            gk = Gf[k]
+            snb = AEE[k] * X[ke0 + um] + AEW[k] * X[kw0 + um] + ANN[k] * Xo[ks + uint64(1)] + ANS[k] * Xo[ks]
+            beta = GE[k] * Gf[ke0 + um] - GW[k] * Gf[kw0 + um] + TBv[k]
+            pn = pk + omega_p * ((snb - AL[k] - beta) * IDG[k] + WPS[k] - pk)  # full-film trial
+            gc = (snb - beta) * IAL[k] + SRC[k]  # the fill that balances the node's flows at P = 0
+            gn = gk + omega_g * (gc - gk)
+            gn = 1.0 if gn > 1.0 else (0.0 if gn < 0.0 else gn)
+            full = pn > 0.0
+            fr = FR[k] > 0.0
+            pn = (pn if full else 0.0) if fr else pk
+            gn = (1.0 if full else gn) if fr else gk
+            X[k] = pn
+            Gf[k] = gn
+            dp, pm, pl = _measured(dp, pm, pl, pk, pn, fr)
+            d = abs(gn - gk)
+            dg = d if d > dg else dg
+    acc[0] = dp
+    acc[1] = pm
+    acc[2] = pl
+    acc[3] = dg
+
+
+@njit(cache=True)
+def sor_jfo_zebra(P, G, mask, AE, AN, CE, TA, TB, ID, SW, p_supply, omega_p, omega_g, tol, max_iter, ZS):
+    """The mass-conserving (JFO) sweep of ``sor`` in zebra order (n_z >= 3); returns (iterations, change).
+
+    The same node update as ``sor`` (full-film trial, else P = 0 and the fill ratio from the node's flow
+    balance, upwinded Couette fluxes, supply blend) and the same order along each row, node by node in
+    the direction of the Couette flow, so that the fill is carried through a cavitated arc in one
+    sweep; but the rows of one parity (odd, then even) are relaxed together: rows of one parity do not
+    touch each other, so their nodes at one angle are independent and the processor overlaps their
+    updates, where ``sor`` waits for each node's predecessor (the loop stays scalar: the reductions of
+    the convergence measure keep the compiler from SIMD code; storing the changes instead and reducing
+    them apart was measured no faster).  Rows side by side in per-parity arrays of
+    (n_phi, rows + 2) (a never-written padding column at either end); per-node constants of the update
+    (alpha, 1/alpha, upwind factors, supply terms) are set up once.  Same convergence measure as
+    ``sor``; ``ZS``: scratch of ``rb_scratch_size``."""
+    n_z, n = P.shape
+    psup = max(p_supply, 0.0)
+    tot = 0.0
+    for j in range(n_z):
+        for i in range(n):
+            tot += CE[j, i]
+    downstream = tot >= 0.0
+    wd = ((n_z + 1) // 2 + 2, n_z // 2 + 2)
+    base = (0, N_Z_ARRAYS * n * wd[0])
+    ZS[:N_Z_ARRAYS * n * (wd[0] + wd[1])] = 0.0
+    for j in range(n_z):
+        k0, w, sz = _zebra_place(j, n, wd, base)
+        for i in range(n):
+            k = k0 + i * w
+            ZS[k + Z_P * sz] = P[j, i]
+            ZS[k + Z_G * sz] = G[j, i]
+            if 0 < j < n_z - 1 and mask[j, i] == FREE:
+                iw = i - 1 if i > 0 else n - 1
+                wk = SW[j, i]
+                ce = CE[j, i]
+                cw = CE[j, iw]
+                alpha = (ce if ce > 0.0 else 0.0) - (cw if cw < 0.0 else 0.0) + TA[j, i]
+                ZS[k + Z_AEE * sz] = AE[j, i]
+                ZS[k + Z_AEW * sz] = AE[j, iw]
+                ZS[k + Z_ANN * sz] = AN[j, i]
+                ZS[k + Z_ANS * sz] = AN[j - 1, i]
+                ZS[k + Z_IDG * sz] = (1.0 - wk) * ID[j, i]
+                ZS[k + Z_AL * sz] = alpha
+                ZS[k + Z_GE * sz] = ce if ce < 0.0 else 0.0
+                ZS[k + Z_GW * sz] = cw if cw > 0.0 else 0.0
+                ZS[k + Z_TB * sz] = TB[j, i]
+                ZS[k + Z_WPS * sz] = wk * psup
+                src = wk / ((1.0 - wk) * ID[j, i]) * psup if (wk > 0.0 and ID[j, i] > 0.0) else 0.0
+                if alpha > 0.0:
+                    ZS[k + Z_IAL * sz] = 1.0 / alpha
+                    ZS[k + Z_SRC * sz] = src / alpha
+                else:
+                    ZS[k + Z_SRC * sz] = 1.0  # no outflow to balance: full
+                ZS[k + Z_FR * sz] = 1.0
+    acc = np.zeros(4)
+    it = 0
+    change = 1.0
+    for it in range(1, max_iter + 1):
+        acc[0] = 0.0
+        acc[1] = 0.0
+        acc[2] = 1e300
+        acc[3] = 0.0
+        for c in (1, 0):
+            lo = 1 if c == 1 else 2
+            hi = n_z - 2 if (n_z - 2) % 2 == c else n_z - 3
+            if hi < lo:
+                continue
+            c0 = lo // 2 + 1
+            _jfo_zebra_rows(ZS, base[c], base[1 - c], wd[c], wd[1 - c], n, c0, hi // 2 + 1 - c0 + 1,
+                            0 if c == 1 else -1, downstream, omega_p, omega_g, acc)
+        change = max(_relative_change(acc), acc[3])
+        if change <= tol:
+            break
+    for j in range(n_z):
+        k0, w, sz = _zebra_place(j, n, wd, base)
+        for i in range(n):
+            P[j, i] = ZS[k0 + i * w + Z_P * sz]
+            G[j, i] = ZS[k0 + i * w + Z_G * sz]
+    return it, change
+
+
+@njit(cache=True)
+def _zebra_place(j, n, wd, base):
+    """(index of node (j, 0) in its parity's first array, row width, array size) in ``sor_jfo_zebra``'s
+    storage; node (j, i) is i widths further."""
+    c = j & 1
+    return base[c] + j // 2 + 1, wd[c], n * wd[c]
 
 
 @njit(cache=True)
