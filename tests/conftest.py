@@ -99,6 +99,26 @@ class Fmi2Instance:
 
 
 @pytest.fixture(scope="session")
+def ffrb_start() -> dict:
+    """Journal inputs of a tc-ffrb bearing FMU at its own start, 20 krpm: the journal (relative to the
+    housing) where the steady operating point under the FMU's default ``init.load`` puts it. A host hands
+    a bearing FMU the rotor's journal at the same start; a journal elsewhere is outside the clearance of
+    the ring the steady start placed (the well-fed outer film holds the ring at attitude 90 degrees: at
+    20 krpm ring at x = 24 um of 32.5, journal 0.4 um from it)."""
+    import math
+
+    from turbobearing.cosim.bearing import FloatingRingComponent
+    from turbobearing.model.loader import read_model_text
+
+    c = FloatingRingComponent(read_model_text("tc-ffrb")[0])
+    c.initialize(0.0)
+    w = 20000 * math.pi / 30
+    load = tuple(c.get([c.vr("init.load.x"), c.vr("init.load.y")]))
+    jx, jy = c.bearing.start_state(load, w)[1]
+    return {"journal.x": float(jx), "journal.y": float(jy), "journal.vx": 0.0, "journal.vy": 0.0, "shaft.speed": w}
+
+
+@pytest.fixture(scope="session")
 def fmi2_instance():
     """The Fmi2Instance class (a factory: ``fmi2_instance(path, name)``)."""
     return Fmi2Instance

@@ -66,6 +66,14 @@ def test_fmus_validate_and_describe_themselves(fmus):
             assert "turbine.stiffness.xx" in v and "compressor.force.y" in v
 
 
+@pytest.fixture(scope="module")
+def kin(ffrb_start):
+    """_set_kin with journal offsets from the bearing's steady start (conftest)."""
+    def set_kin(f, vr, x=0.0, y=0.0, speed=ffrb_start["shaft.speed"]):
+        _set_kin(f, vr, ffrb_start["journal.x"] + x, ffrb_start["journal.y"] + y, speed)
+    return set_kin
+
+
 def _init_bearing(fmus):
     f, vr, msgs, md = _slave(fmus / "FloatingRingBearing.fmu")
     f.setupExperiment(startTime=0.0)
@@ -74,18 +82,18 @@ def _init_bearing(fmus):
     return f, vr, msgs
 
 
-def _set_kin(f, vr, x=0.0, y=-5e-6, speed=20000 * math.pi / 30):
+def _set_kin(f, vr, x, y, speed):
     f.setReal([vr[n] for n in ("journal.x", "journal.y", "journal.vx", "journal.vy", "shaft.speed")], [x, y, 0.0, 0.0, speed])
 
 
-def test_bearing_fmu_bad_inputs_give_discard_naming_the_variable(fmus):
+def test_bearing_fmu_bad_inputs_give_discard_naming_the_variable(fmus, kin):
     from fmpy.fmi1 import FMICallException
     f, vr, msgs = _init_bearing(fmus)
-    f.setReal([vr["journal.y"]], [-5e-6])
+    f.setReal([vr["journal.y"]], [0.0])
     with pytest.raises(FMICallException) as e:  # journal.x, vx, vy, shaft.speed never set
         f.doStep(0.0, 1e-5)
     assert e.value.status == 3 and "required input journal.x was never set" in msgs[-1]
-    _set_kin(f, vr)
+    kin(f, vr)
     f.doStep(0.0, 1e-5)  # the host survived and the FMU steps once the inputs are there
     f.setReal([vr["housing.vx"]], [float("nan")])
     with pytest.raises(FMICallException):
@@ -96,11 +104,11 @@ def test_bearing_fmu_bad_inputs_give_discard_naming_the_variable(fmus):
     with pytest.raises(FMICallException):
         f.doStep(1e-5, 1e-5)
     assert "journal.x = inf is not finite" in msgs[-1]
-    _set_kin(f, vr, x=60e-6)  # far outside the 15 µm inner clearance
+    kin(f, vr, x=40e-6)  # far outside the 15 µm inner clearance
     with pytest.raises(FMICallException):
         f.doStep(1e-5, 1e-5)
     assert "journal.x" in msgs[-1] and "outside the inner clearance" in msgs[-1]
-    _set_kin(f, vr)
+    kin(f, vr)
     for h in (0.0, -1e-5):
         with pytest.raises(FMICallException):
             f.doStep(1e-5, h)
@@ -111,7 +119,7 @@ def test_bearing_fmu_bad_inputs_give_discard_naming_the_variable(fmus):
     f.freeInstance()
 
 
-def test_bearing_parameter_out_of_range_is_an_error_of_the_initialisation(fmus):
+def test_bearing_parameter_out_of_range_is_an_error_of_the_initialisation(fmus, kin):
     from fmpy.fmi1 import FMICallException
     f, vr, msgs, md = _slave(fmus / "FloatingRingBearing.fmu")
     f.setupExperiment(startTime=0.0)
@@ -120,19 +128,19 @@ def test_bearing_parameter_out_of_range_is_an_error_of_the_initialisation(fmus):
     with pytest.raises(FMICallException) as e:
         f.exitInitializationMode()
     assert e.value.status == 3 and "clearance_um" in msgs[-1] and "-3" in msgs[-1]
-    _set_kin(f, vr)
+    kin(f, vr)
     with pytest.raises(FMICallException) as e:
         f.doStep(0.0, 1e-5)
     assert e.value.status == 3 and "not initialised" in msgs[-1]
 
 
-def test_fmu_state_rollback_and_serialisation_are_exact(fmus):
+def test_fmu_state_rollback_and_serialisation_are_exact(fmus, kin):
     f, vr, msgs = _init_bearing(fmus)
     h = 1e-5
-    _set_kin(f, vr)
+    kin(f, vr)
     outs = [vr[n] for n in ("force.x", "force.y", "ring.speed", "inner.temperature", "stiffness.xy")]
     for k in range(20):
-        _set_kin(f, vr, y=-5e-6 + 1e-7 * math.sin(k))
+        kin(f, vr, y=1e-7 * math.sin(k))
         f.doStep(k * h, h)
     state = f.getFMUstate()
     blob = f.serializeFMUstate(state)
@@ -140,7 +148,7 @@ def test_fmu_state_rollback_and_serialisation_are_exact(fmus):
     def run():
         rows = []
         for k in range(20, 30):
-            _set_kin(f, vr, y=-5e-6 + 1e-7 * math.sin(k))
+            kin(f, vr, y=1e-7 * math.sin(k))
             f.doStep(k * h, h)
             rows.append(f.getReal(outs))
         return np.array(rows)

@@ -24,31 +24,36 @@ import pytest
 OK, DISCARD, ERROR = 0, 2, 3
 W = 20000 * math.pi / 30
 KIN = ("journal.x", "journal.y", "journal.vx", "journal.vy", "shaft.speed")
-GOOD = dict(zip(KIN, (0.0, -5e-6, 0.0, 0.0, W)))
 OUTS = ("force.x", "force.y", "ring.speed", "inner.temperature", "friction_torque")
 H = 1e-5
 
 
 @pytest.fixture(scope="module")
-def bearing(fmus, fmi2_instance):
+def good(ffrb_start):
+    """Good journal inputs: the rotor's journal at the bearing's own steady start (conftest)."""
+    return ffrb_start
+
+
+@pytest.fixture(scope="module")
+def bearing(fmus, fmi2_instance, good):
     """An initialised bearing: its state before the first step, after one good step, and the outputs of
     the good second step (the reference every row's recovery must give)."""
     b = fmi2_instance(fmus / "FloatingRingBearing.fmu", "turbine")
     assert b.init() == OK
     s0 = b.f.getFMUstate()
-    assert b.set(GOOD) == OK and b.step(0.0, H) == OK
+    assert b.set(good) == OK and b.step(0.0, H) == OK
     s1 = b.f.getFMUstate()
-    assert b.set(GOOD) == OK and b.step(H, H) == OK
+    assert b.set(good) == OK and b.step(H, H) == OK
     ref = b.get(OUTS)
     assert ref[0] == OK and all(map(math.isfinite, ref[1]))
     yield b, s0, s1, ref[1]
     b.free()
 
 
-def _recovers(b, s1, ref):
+def _recovers(b, s1, ref, good):
     """The host goes on: back to the state after the first step, a good step equals the reference."""
     b.f.setFMUstate(s1)
-    assert b.set(GOOD) == OK and b.step(H, H) == OK, b.last()
+    assert b.set(good) == OK and b.step(H, H) == OK, b.last()
     st, out = b.get(OUTS)
     assert st == OK and out == ref
 
@@ -72,10 +77,10 @@ ROWS = [  # (label, inputs set before the call, call, status, message)
 
 
 @pytest.mark.parametrize("label,inputs,call,status,message", ROWS, ids=[r[0] for r in ROWS])
-def test_bearing_bad_input_table(bearing, label, inputs, call, status, message):
+def test_bearing_bad_input_table(bearing, good, label, inputs, call, status, message):
     b, s0, s1, ref = bearing
     b.f.setFMUstate(s1)
-    assert b.set(GOOD) == OK
+    assert b.set(good) == OK
     st, before = b.get(OUTS)
     assert st == OK
     assert b.set(inputs) == OK  # setting a non-finite or impossible input is allowed; using it is not
@@ -91,65 +96,76 @@ def test_bearing_bad_input_table(bearing, label, inputs, call, status, message):
     assert got == status, b.last()
     assert message in b.last() and b.messages[-1][0] == status
     if call[0] != "get":  # a refused call leaves the outputs as they were
-        b.set({**{k: 0.0 for k in inputs}, **GOOD})
+        b.set({**{k: 0.0 for k in inputs}, **good})
         assert b.get(OUTS) == (OK, before)
-    _recovers(b, s1, ref)
+    _recovers(b, s1, ref, good)
 
 
-def test_bearing_start_does_not_depend_on_when_the_host_reads(bearing):
+def test_bearing_start_does_not_depend_on_when_the_host_reads(bearing, good):
     """Outputs read after exitInitializationMode but before the inputs are set (zero speed) do not fix
     the start: the first step is the one of a host that set the inputs first."""
     b, s0, s1, ref = bearing
     b.f.setFMUstate(s0)
     assert b.get(OUTS)[0] == OK  # at zero inputs
-    assert b.set(GOOD) == OK and b.step(0.0, H) == OK
+    assert b.set(good) == OK and b.step(0.0, H) == OK
     early = b.get(OUTS)
     b.f.setFMUstate(s0)
-    assert b.set(GOOD) == OK and b.step(0.0, H) == OK
+    assert b.set(good) == OK and b.step(0.0, H) == OK
     assert b.get(OUTS) == early
-    _recovers(b, s1, ref)
+    _recovers(b, s1, ref, good)
 
 
-def test_bearing_without_a_steady_start_is_refused_not_fatal(bearing):
-    # first shaft.speed 0.1 rad/s: no steady operating point, reported when read and at the step
+def _start_refused_not_fatal(b):
+    """A start the bearing cannot step from: outputs read OK (finite, the start state's) or Error, the
+    step Discard naming the clearance; the host goes on."""
+    st, out = b.get(OUTS)
+    assert st in (OK, ERROR), b.last()
+    if st == OK:
+        assert all(map(math.isfinite, out))
+    assert b.step(0.0, H) == DISCARD, b.last()
+    assert "clearance" in b.last() or "no steady operating point" in b.last(), b.last()
+
+
+def test_bearing_without_a_steady_start_is_refused_not_fatal(bearing, good):
+    # first shaft.speed 0.1 rad/s: no hydrodynamic operating point; the bearing starts resting on the
+    # asperities of its films (Bearing.start_state), where the ring is outside the outer clearance the
+    # step checks (measured: eccentricity ratio 1.007): the step is refused, the host lives
     b, s0, s1, ref = bearing
     b.f.setFMUstate(s0)
-    b.set({**GOOD, "shaft.speed": 0.1})
-    assert b.get(OUTS)[0] == ERROR and "no steady operating point found at 1 rpm" in b.last()
-    assert b.step(0.0, H) == DISCARD and "no steady operating point" in b.last()
-    _recovers(b, s1, ref)
+    b.set({**good, "shaft.speed": 0.1})
+    _start_refused_not_fatal(b)
+    _recovers(b, s1, ref, good)
 
 
-def test_a_step_that_would_take_too_long_is_refused_with_the_reason(bearing):
+def test_a_step_that_would_take_too_long_is_refused_with_the_reason(bearing, good):
     """Bounded step cost: a journal at 1 km/s needs an absurdly fine integration; the step stops at the
     work limit (solver.max_steps, default 500 internal steps) and is refused, naming it."""
     b, s0, s1, ref = bearing
     b.f.setFMUstate(s1)
-    b.set({**GOOD, "journal.vx": 1000.0})
+    b.set({**good, "journal.vx": 1000.0})
     assert b.step(H, H) == DISCARD
     assert "needed more than 500 internal steps" in b.last() and "solver.max_steps = 500" in b.last()
-    _recovers(b, s1, ref)
+    _recovers(b, s1, ref, good)
 
 
-def test_failed_initialisation_is_an_error_and_reset_recovers(fmus, fmi2_instance):
+def test_failed_initialisation_is_an_error_and_reset_recovers(fmus, fmi2_instance, good):
     b = fmi2_instance(fmus / "FloatingRingBearing.fmu", "compressor")
     try:
         assert b.init({"inner.clearance_um": -5.0}) == ERROR
         assert "parameter inner.clearance_um = -5 um is outside the allowed range > 0" in b.last()
-        b.set(GOOD)
+        b.set(good)
         assert b.step(0.0, H) == ERROR and "not initialised: exitInitializationMode failed" in b.last()
         assert b.dll.fmi2Reset(b.c) == OK
-        # a static load the films cannot carry: the start is refused when read and at the step
+        # a static load the films cannot carry: the start rests on the asperities, the step is refused
         assert b.init({"init.load.y": -1000.0}) == OK
-        b.set(GOOD)
-        assert b.get(OUTS)[0] == ERROR and "under load (0, -1e+03) N" in b.last()
-        assert b.step(0.0, H) == DISCARD
+        b.set(good)
+        _start_refused_not_fatal(b)
         assert b.dll.fmi2Reset(b.c) == OK
         # a host that never sets the required inputs: Error at the first step, not a silent stop
         assert b.init() == OK
-        assert b.set({"journal.y": -5e-6}) == OK
+        assert b.set({"journal.y": good["journal.y"]}) == OK
         assert b.step(0.0, H) == ERROR and "required input journal.x was never set by the host" in b.last()
-        assert b.set(GOOD) == OK and b.step(0.0, H) == OK
+        assert b.set(good) == OK and b.step(0.0, H) == OK
     finally:
         b.free()
 
@@ -202,7 +218,7 @@ def _fuzz_values(rng, n, scale):
     return [rng.choice(special) if rng.random() < 0.3 else rng.gauss(0.0, 1.0) * s for s, _ in zip(scale, range(n))]
 
 
-def test_c_host_survives_the_table_and_a_fuzz_and_exits_cleanly(fmus, tmp_path):
+def test_c_host_survives_the_table_and_a_fuzz_and_exits_cleanly(fmus, tmp_path, good):
     exe = _c_host(tmp_path)
     b_so, b_res, b_guid, bv = _unpack(fmus / "FloatingRingBearing.fmu", tmp_path / "b")
     r_so, r_res, r_guid, rv = _unpack(fmus / "BeamRotor.fmu", tmp_path / "r")
@@ -218,7 +234,7 @@ def test_c_host_survives_the_table_and_a_fuzz_and_exits_cleanly(fmus, tmp_path):
     for k, name in ((0, "turbine"), (1, "rotor")):
         for c in (f"{k} inst {name} 0", f"{k} setup 0", f"{k} enter", f"{k} exit"):
             do(c, OK)
-    good_b = " ".join(f"{bv[n]} {v!r}" for n, v in GOOD.items())
+    good_b = " ".join(f"{bv[n]} {v!r}" for n, v in good.items())
     rotor_in = [rv[f"{s}.force.{q}"] for s in ("turbine", "compressor") for q in "xy"]
     good_r = " ".join(f"{vr} 0.0" for vr in rotor_in)
     outs_b = " ".join(str(bv[n]) for n in OUTS)

@@ -61,10 +61,11 @@ def _declared_in(fmu):
     return {u.variable.name: {d.name for d in u.dependencies} for u in md.outputs}
 
 
-def test_bearing_dependencies_are_measured_and_declared(source, fmus):
+def test_bearing_dependencies_are_measured_and_declared(source, fmus, ffrb_start):
     c = FloatingRingComponent(source)
     c.initialize(0.0)
-    kin = {"journal.x": 1e-6, "journal.y": -5e-6, "journal.vx": 1e-3, "journal.vy": -2e-3, "shaft.speed": W,
+    x0, y0 = ffrb_start["journal.x"], ffrb_start["journal.y"]  # near the bearing's steady start
+    kin = {"journal.x": x0 + 1e-6, "journal.y": y0 - 1e-6, "journal.vx": 1e-3, "journal.vy": -2e-3, "shaft.speed": W,
            "housing.x": 1e-7, "housing.y": -1e-7, "housing.vx": 1e-4, "housing.vy": 1e-4}
     c.set([c.vr(n) for n in kin], list(kin.values()))
     for k in range(3):
@@ -157,10 +158,14 @@ def test_two_builds_from_different_model_files_meet_in_one_host(fmus, tmp_path, 
     b = fmi2_instance(other, "b")
     try:
         assert a.md.coSimulation.modelIdentifier != b.md.coSimulation.modelIdentifier
-        kin = {"journal.x": 0.0, "journal.y": -5e-6, "journal.vx": 0.0, "journal.vy": 0.0, "shaft.speed": W}
+        kin = {"journal.x": 0.0, "journal.y": 0.0, "journal.vx": 0.0, "journal.vy": 0.0, "shaft.speed": W}
         out = []
         for f in (a, b):
-            assert f.init() == 0 and f.set(kin) == 0 and f.step(0.0, 1e-5) == 0
+            # each FMU's own steady start places its ring (the start follows the inputs until the first
+            # step): the journal goes where the ring is
+            assert f.init() == 0 and f.set(kin) == 0
+            st, ring = f.get(["ring.x", "ring.y"])
+            assert st == 0 and f.set({"journal.x": ring[0], "journal.y": ring[1]}) == 0 and f.step(0.0, 1e-5) == 0
             st, vals = f.get(["inner.clearance", "force.y"])
             assert st == 0
             out.append(vals)
