@@ -87,8 +87,14 @@ def _set_kin(f, vr, x, y, speed):
 
 
 def test_bearing_fmu_bad_inputs_give_discard_naming_the_variable(fmus, kin):
+    import sys
+
     from fmpy.fmi1 import FMICallException
     f, vr, msgs = _init_bearing(fmus)
+    # the FMU runs on the installed turbobearing, whose code it carries (the same code tag; the build
+    # itself instantiated the vendored copy): one numba compilation for the test process and the FMU
+    shim = next(m for n, m in sys.modules.items() if n.startswith("tb_floatingringbearing_tc_ffrb_"))
+    assert shim.FloatingRingBearing.__module__ == "fmu_src.floating_ring"
     f.setReal([vr["journal.y"]], [0.0])
     with pytest.raises(FMICallException) as e:  # journal.x, vx, vy, shaft.speed never set
         f.doStep(0.0, 1e-5)

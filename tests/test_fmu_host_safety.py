@@ -269,7 +269,12 @@ def test_c_host_survives_the_table_and_a_fuzz_and_exits_cleanly(fmus, tmp_path, 
         do(c, st)
     for k in (0, 1):
         do(f"{k} term", OK), do(f"{k} free", None)
-    env = dict(os.environ, PYTHONPATH=os.pathsep.join(site.getsitepackages()))
+    # numpy, scipy, numba for the interpreter the FMU's front loads, and the checkout's turbobearing (an
+    # editable install is a .pth file, which PYTHONPATH does not read): the FMUs run on it, being of the
+    # same code, and numba's cache of this session serves them
+    import turbobearing
+    root = str(Path(turbobearing.__file__).resolve().parents[1])
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([*site.getsitepackages(), root]))
     env.pop("LD_PRELOAD", None)
     r = subprocess.run([str(exe)], input="\n".join(cmds) + "\n", capture_output=True, text=True, env=env, timeout=600)
     assert r.returncode == 0, f"exit {r.returncode}\n{r.stdout[-3000:]}\n{r.stderr[-3000:]}"  # no SIGSEGV at exit

@@ -77,7 +77,11 @@ class RotorComponent(Component):
         self.vr_drive_torque = self.add(Var("drive.torque", "input", "N.m", "external torque on the shaft about +z", 0.0))
         # outputs: no feedthrough (positions and velocities are states); filled from rhs.sample's row
         self._row_map = []  # (output vr, channel name)
-        init = self._initial_outputs(model)
+        # outputs are initial="calculated": computed from the parameters in initialisation mode, so no start
+        # state is solved here (that would cost every FMU instantiation, and the build, the bearings' steady
+        # operating points); before the initialisation mode they hold the speed programme's start
+        w0 = model.operation.speed_start
+        init = {"rotor/set_speed": w0, "rotor/speed": w0}
         for name, unit, desc in [("shaft.set_speed", "rad/s", "set speed of the drive"),
                                  ("shaft.speed", "rad/s", "shaft spin speed about +z"), ("shaft.angle", "rad", "shaft rotation angle about +z")]:
             ch = {"shaft.set_speed": "rotor/set_speed", "shaft.speed": "rotor/speed", "shaft.angle": "rotor/angle"}[name]
@@ -105,18 +109,6 @@ class RotorComponent(Component):
         self.finish_declaration()
         self.y = np.zeros(0)
         self.h_int = 1e-6
-
-    def _initial_outputs(self, model) -> dict:
-        """Start values of the outputs: the initial state of the model as built (no parameter changes)."""
-        model = model.without_axial()
-        try:
-            system = AssembledSystem(model, external_bearings=True)
-            y0 = AssembledSystem(model).initial_state()[:2 * system.n + 2]
-            row = np.zeros(len(system.channels()))
-            sample(0.0, y0, system.S, np.zeros_like(y0), np.zeros(system.bout_size), row)
-            return dict(zip([c for c, _ in system.channels()], row.tolist()))
-        except TurbobearingError:
-            return {}
 
     def _initialize(self) -> None:
         values = {p.name: self.v[self.index[p.name]] for p in self.model_params}

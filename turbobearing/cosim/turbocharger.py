@@ -88,23 +88,13 @@ class TurbochargerComponent(Component):
         self.housing_vrs = [np.array([self.add(Var(f"{b.name}.housing.{q}", "input", u,
                                                    f"{b.name} housing {d} (unconnected: rigid, at rest)", 0.0))
                                       for q, u, d in _HOUSING]) for b in model.bearings]
-        system = AssembledSystem(model)
-        init = self._initial_row(system)
-        self.out_vrs = np.array([self.add(Var(output_name(ch), "output", fmi_unit(u), _description(ch), x))
-                                 for (ch, u), x in zip(system.channels(), init)])
+        # outputs are initial="calculated" (computed in initialisation mode): no start state solved here
+        system = AssembledSystem(model, n_modes=None)
+        self.out_vrs = np.array([self.add(Var(output_name(ch), "output", fmi_unit(u), _description(ch), 0.0))
+                                 for ch, u in system.channels()])
         self.finish_declaration()
         self.y = np.zeros(0)
         self.h_int = 1e-6
-
-    @staticmethod
-    def _initial_row(system) -> np.ndarray:
-        row = np.zeros(len(system.channels()))
-        try:
-            y0 = system.initial_state()
-            R.sample(0.0, y0, system.S, np.zeros_like(y0), np.zeros(system.bout_size), row)
-        except TurbobearingError:
-            pass
-        return row
 
     def _initialize(self) -> None:
         values = {p.name: self.v[self.index[p.name]] for p in self.rotor_params}

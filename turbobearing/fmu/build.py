@@ -27,7 +27,11 @@ model. It holds
 process it would stay in sys.modules pointing at the deleted staging folder). ``<tag>`` is a hash of the
 code: FMUs built from the same code share the vendored package (one compiled numba cache for all).
 
-At run time the slave module copies ``tbv_<tag>/`` once into ``<cache>/fmu/`` (``<cache>``:
+At run time the slave module first looks for an installed turbobearing with the same code tag (the same
+code, file for file): a host that runs turbobearing itself (``turbobearing cosim`` through FMI, the
+tests) then runs the FMU on it and compiles the numba code once, not once for each copy;
+``TURBOBEARING_FMU_VENDORED=1`` forces the vendored copy (the build always uses it). Otherwise it copies
+``tbv_<tag>/`` once into ``<cache>/fmu/`` (``<cache>``:
 ``$TURBOBEARING_CACHE`` or ``~/.cache/turbobearing``; ``TURBOBEARING_FMU_CACHE=off`` disables the copy)
 and imports it from there: numba keys its cache on the source path, and hosts unpack an FMU to a new
 temporary folder on every load, so only a stable copy lets the second load skip compilation.
@@ -36,15 +40,18 @@ temporary folder on every load, so only a stable copy lets the second load skip 
 from __future__ import annotations
 
 import argparse
+import functools
 import hashlib
 import html
 import json
+import os
 import platform
 import re
 import shutil
 import subprocess
 import sys
 import tempfile
+from concurrent.futures import ThreadPoolExecutor
 from importlib import metadata
 from pathlib import Path
 
@@ -155,9 +162,27 @@ def _relocate():
         _numba_fallback(here)
 
 
-_relocate()
+def _installed_same_code():
+    """The installed turbobearing's slave class if its code is this FMU's (the same code tag: every
+    vendored file identical): the FMU then runs on it and shares its compiled numba code with a host that
+    runs turbobearing too (one compilation instead of two). Any other turbobearing, or none, or
+    TURBOBEARING_FMU_VENDORED=1: the vendored copy."""
+    if os.environ.get("TURBOBEARING_FMU_VENDORED", "").lower() in ("1", "on", "yes", "true"):
+        return None
+    try:
+        from turbobearing.fmu.build import code_tag
+        if code_tag() != _PKG[len("tbv_"):]:
+            return None
+        from fmu_src.{module} import {cls}
+        return {cls}
+    except Exception:  # not installed, another version, a broken install: the vendored copy
+        return None
 
-from {pkg}.fmu_src.{module} import {cls}  # noqa: E402
+
+{cls} = _installed_same_code()
+if {cls} is None:
+    _relocate()
+    from {pkg}.fmu_src.{module} import {cls}  # noqa: E402
 
 
 class {identifier}({cls}):
@@ -197,8 +222,10 @@ def _copy_tree(src: Path, dst: Path, pkg: str, exclude=()):
             shutil.copy2(f, out)
 
 
+@functools.lru_cache(maxsize=None)
 def code_tag() -> str:
-    """Hash of all code that goes into the FMUs (not of the model file)."""
+    """Hash of all code that goes into the FMUs (not of the model file); computed once per process (a
+    slave module asks at every instantiation)."""
     h = hashlib.sha256()
     h.update(SHIM.encode())
     h.update(IMPORT_RE.pattern.encode())
@@ -359,7 +386,10 @@ def build_one(name: str, dest: Path, model_text: str, origin: str = "<model>", k
         cmd = [sys.executable, "-m", "pythonfmu", "build", "-f", str(shim), "-d", str(dest), "--doc", str(doc),
                "--handle-state", "--serialize-state", str(stage / pkg), str(stage / "model.toml"),
                str(stage / "turbobearing.json")]
-        r = subprocess.run(cmd, cwd=stage, capture_output=True, text=True)
+        # the build instantiates the slave from the vendored copy (never the installed package): every build
+        # checks that the vendored code imports and declares its variables
+        env = dict(os.environ, TURBOBEARING_FMU_VENDORED="1")
+        r = subprocess.run(cmd, cwd=stage, capture_output=True, text=True, env=env)
         if r.returncode != 0 or not built.exists():
             raise ParameterError(f"pythonfmu build failed for {name}:\n{r.stdout}\n{r.stderr}")
         out = dest / f"{name}.fmu"
@@ -399,15 +429,20 @@ def build_all(out, model="tc-ffrb", only=None, check=True, keep_stage=False) -> 
     text, origin = read_model_text(model)
     m = parse_model(text, origin)  # a broken model file fails here, not in the host
     names = only or fmus_for(m)
-    paths = []
-    for name in names:
+    def one(name):
         path = build_one(name, Path(out), text, origin, keep_stage)
         if check:
             problems = validate(path)
             if problems:
                 raise ParameterError(f"{path}: fmpy validation failed:\n" + "\n".join(problems))
-        paths.append(path)
-    return paths
+        return path
+    # each build is mostly a pythonfmu subprocess (a fresh interpreter importing numpy, scipy, numba and
+    # the vendored package): one per core at a time
+    workers = max(1, min(len(names), os.cpu_count() or 1))
+    if workers == 1:
+        return [one(n) for n in names]
+    with ThreadPoolExecutor(workers) as pool:
+        return list(pool.map(one, names))
 
 
 def build_container(out, model="tc-ffrb", fmi=2, step=1e-5, coupling="jacobi", check=True) -> Path:
