@@ -58,12 +58,18 @@ def _deviation(a, b):
     return np.max(np.abs(a - b), axis=0) / np.max(np.abs(b), axis=0)
 
 
+@pytest.fixture(scope="module")
+def containers(tmp_path_factory, fmus):
+    """The Jacobi containers of tc-ffrb, FMI 2 and FMI 3."""
+    d = tmp_path_factory.mktemp("containers")
+    return {fmi: make_container(_system(fmus, "jacobi"), d / f"tc-ffrb_fmi{fmi}.fmu", fmi=fmi) for fmi in (2, 3)}
+
+
 @pytest.mark.parametrize("fmi", [2, 3])
-def test_container_runs_in_fmpy_and_equals_our_jacobi(tmp_path, fmus, ours, fmi):
+def test_container_runs_in_fmpy_and_equals_our_jacobi(containers, ours, fmi):
     from fmpy.validation import validate_fmu
 
-    system = _system(fmus, "jacobi")
-    path = make_container(system, tmp_path / f"tc-ffrb_fmi{fmi}.fmu", fmi=fmi)
+    path = containers[fmi]
     assert validate_fmu(str(path)) == []
     md = fmpy.read_model_description(str(path))
     assert md.fmiVersion.startswith(str(fmi))
@@ -82,6 +88,53 @@ def test_container_runs_in_fmpy_and_equals_our_jacobi(tmp_path, fmus, ours, fmi)
     # and the run is the physical one: ring at a floating-ring speed ratio, shaft at 30 krpm
     assert 0.2 < theirs[-1, 2] / theirs[-1, 4] < 0.5
     assert abs(theirs[-1, 4] / (30000 * np.pi / 30) - 1) < 1e-3
+
+
+@pytest.mark.parametrize("fmi", [2, 3])
+def test_container_metadata_is_the_fmus(containers, fmus, fmi):
+    """Units, ranges, nominal values and descriptions of the container's variables are the embedded FMUs'
+    (checked against the FMUs' own modelDescriptions); author and licence are ours; every parameter is
+    exposed with the system's start value; the interface coupling's signals are not exposed (a container
+    cannot couple that way)."""
+    md = fmpy.read_model_description(str(containers[fmi]))
+    assert md.author == "turbobearing developers" and md.license == "MIT"
+    assert "coupling parallel" in md.description and "interface coupling" in md.description
+    sources = {"rotor": "BeamRotor", "turbine": "FloatingRingBearing", "compressor": "FloatingRingBearing"}
+    own = {c: {v.name: v for v in fmpy.read_model_description(str(fmus / f"{f}.fmu")).modelVariables}
+           for c, f in sources.items()}
+    exposed = [v for v in md.modelVariables if v.name != "time"]
+    checked = 0
+    for v in exposed:
+        comp, _, var = v.name.partition(".")
+        src = own[comp.removesuffix("_fmu")][var]
+        assert (v.unit, v.min, v.max, v.nominal) == (src.unit, src.min, src.max, src.nominal), v.name
+        assert v.description == f"{comp.removesuffix('_fmu')}: {src.description}"
+        checked += v.unit is not None
+    assert checked > 300  # measured 355 of 356 Reals (all but time)
+    names = {v.name: v for v in exposed}
+    for comp, variables in own.items():
+        for var in variables.values():
+            if var.causality == "parameter":
+                assert names[f"{comp}.{var.name}"].causality == "parameter"
+    assert float(names["rotor.operation.from_rpm"].start) == 30000.0  # the system's start value
+    assert not [n for n in names if ".interface." in f".{n}"]
+
+
+def test_a_container_parameter_reaches_its_fmu(containers, fmus):
+    """A parameter set on the container (the turbine's inner clearance) is the embedded FMU's: the run
+    equals our master's with the same start value, and differs from the nominal one."""
+    start = {"turbine.inner.clearance_um": 16.0}
+    stop = 30 * H
+    r = fmpy.simulate_fmu(str(containers[2]), stop_time=stop, step_size=H, output=RECORD, start_values=start)
+    theirs = np.column_stack([r[n] for n in RECORD])
+    system = _system(fmus, "jacobi")
+    system.components["turbine"].start_values["inner.clearance_um"] = 16.0
+    with Master(system, inprocess=True) as m:
+        _, mine = m.run(stop, RECORD)
+    with Master(_system(fmus, "jacobi"), inprocess=True) as m:
+        _, nominal = m.run(stop, RECORD)
+    assert np.all(_deviation(theirs, mine) <= ROUNDING)
+    assert _deviation(theirs, nominal)[2] > 1e-3  # the turbine ring speed: measured 3.3e-2
 
 
 def test_sequential_container_equals_our_gauss_seidel(tmp_path, fmus, ours):

@@ -28,6 +28,7 @@ def test_libcosim_runs_rotor_and_two_bearings_from_our_ssd(tmp_path, fmus):
     h, stop = 1e-5, 2e-3
     system = system_for_model(model, fmus, h, "jacobi", operation_values(30000, 30000, 1.0))
     ssd = system.to_ssd(tmp_path / "SystemStructure.ssd")
+    _check_ssp_schema_and_units(ssd, fmus)
     log_output_level(CosimLogLevel.WARNING)
     ex = CosimExecution.from_ssp_file(ssp_path=str(ssd))
     obs = CosimObserver.create_last_value()
@@ -46,3 +47,27 @@ def test_libcosim_runs_rotor_and_two_bearings_from_our_ssd(tmp_path, fmus):
     # their start state from them: the rotor computes them from its parameters there, so libcosim's run is
     # ours to rounding
     assert np.allclose([*theirs, ring], ours[-1], rtol=1e-8, atol=0.0)  # measured: 3e-10
+
+
+def _check_ssp_schema_and_units(ssd, fmus):
+    """The .ssd is valid SSP 1.0 (the standard's schema, as FMPy ships it) and defines every unit its
+    connectors name, with the FMUs' own SI base units; its description says which coupling it encodes."""
+    import fmpy
+    from fmpy.ssp.ssd import validate_tree
+    from lxml import etree
+
+    root = etree.parse(str(ssd)).getroot()
+    validate_tree(root, "SystemStructureDescription.xsd")
+    ns = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
+          "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon"}
+    assert "Jacobi coupling" in root.get("description") and "reproduces" in root.get("description")
+    defined = {u.get("name"): u.find("ssc:BaseUnit", ns) for u in root.findall("ssd:Units/ssc:Unit", ns)}
+    named = {e.get("unit") for e in root.iter() if e.get("unit")}
+    assert named and named <= set(defined)
+    own = {u.name: u.baseUnit for f in ("BeamRotor", "FloatingRingBearing")
+           for u in fmpy.read_model_description(str(fmus / f"{f}.fmu")).unitDefinitions}
+    for name in named:
+        base = defined[name]
+        for a in ("kg", "m", "s", "K", "rad"):
+            assert int(base.get(a, 0)) == getattr(own[name], a), (name, a)
+        assert float(base.get("factor", 1.0)) == own[name].factor and float(base.get("offset", 0.0)) == own[name].offset

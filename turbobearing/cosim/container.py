@@ -13,11 +13,21 @@ inside the container), not ours.
   ``<component>_fmu`` in the system's order, the connections as links, the components' start values.
   The JSON goes into the container's ``documentation/``; with the FMUs next to it,
   ``fmucontainer -container <name>.json -fmu-directory DIR [-fmi 3]`` rebuilds the same container.
-* **Interface**: every output of every component is a container output and every input no connection
-  feeds a container input, both named ``<component>.<variable>`` like the master's record names
-  (``rotor.compressor_nose.x``, ``turbine.ring.speed``, ``turbine.housing.x``). The instances carry the
-  ``_fmu`` suffix because the container names a link's internal variable ``<instance>.<output>``, which
-  would collide with the exposed output of the same name.
+* **Interface**: every output of every component is a container output, every parameter a container
+  parameter (start: the system's start value, else the FMU's) and every input no connection feeds a
+  container input, all named ``<component>.<variable>`` like the master's record names
+  (``rotor.compressor_nose.x``, ``turbine.ring.speed``, ``turbine.housing.x``,
+  ``turbine.inner.clearance_um``). Not exposed: the interface coupling's signals (the rotor's
+  ``<station>.interface.*``, computed when read, and the bearings' ``interface.*``) and, unless
+  ``coefficients=True``, the linearised coefficient inputs. The instances carry the ``_fmu`` suffix
+  because the container names a link's internal variable ``<instance>.<output>``, which would collide
+  with the exposed output of the same name.
+* **Metadata** (``describe``): unit (with the FMUs' UnitDefinitions), min, max, nominal and description
+  of each variable are the embedded FMU's; author, licence and copyright the FMUs'; the description names
+  the components, the coupling and what a container cannot do (the interface and implicit couplings,
+  FMU state get/set: the toolbox's container has no state functions). The toolbox's runtime prints
+  ``[ERROR] Solver configure....`` at every load; nothing failed (it configures the solver of
+  model-exchange FMUs, of which there are none here).
 * **Coupling**: ``jacobi`` is the container's parallel mode, ``gauss-seidel`` its sequential mode in the
   order our master uses (``system.order``, else components without direct feedthrough first). Measured
   on tc-ffrb at 30 krpm, 10 µs steps: FMI 2 and FMI 3 containers equal ``Master(method="jacobi")`` bit
@@ -67,6 +77,18 @@ def _start_text(value, fmi_type: str) -> str:
     return repr(float(value))
 
 
+def _interface_signal(var: str) -> bool:
+    """A signal of the interface coupling (the rotor's ``<station>.interface.*`` outputs, the bearings'
+    ``interface.*`` inputs): a container cannot couple that way (it needs our master)."""
+    return ".interface." in f".{var}"
+
+
+def _unused_input(var: str, coefficients: bool) -> bool:
+    """Inputs a container's coupling never uses: the interface signals and, unless asked for, the
+    linearised coefficients (the implicit coupling's)."""
+    return _interface_signal(var) or (is_coefficient_input(var) and not coefficients)
+
+
 def wiring(system: System, method: str | None = None, coefficients: bool = False) -> tuple[dict, dict]:
     """The toolbox's JSON description of ``system`` and the FMU files it names ({file name: path})."""
     from fmpy import read_model_description
@@ -112,8 +134,11 @@ def wiring(system: System, method: str | None = None, coefficients: bool = False
     for name in order:
         for v in mds[name].modelVariables:
             if v.causality == "output":
-                outputs.append([_instance(name), v.name, f"{name}.{v.name}"])
-            elif v.causality == "input" and (name, v.name) not in fed and not (is_coefficient_input(v.name) and not coefficients):
+                if not _interface_signal(v.name):  # the rotor computes them when read: a cost for nothing here
+                    outputs.append([_instance(name), v.name, f"{name}.{v.name}"])
+            elif v.causality == "parameter":
+                inputs.append([f"{name}.{v.name}", _instance(name), v.name])
+            elif v.causality == "input" and (name, v.name) not in fed and not _unused_input(v.name, coefficients):
                 inputs.append([f"{name}.{v.name}", _instance(name), v.name])
         types = {v.name: v.type for v in mds[name].modelVariables}
         for k, val in system.components[name].start_values.items():
@@ -175,7 +200,10 @@ def make_container(system: System, out, fmi: int = 2, method: str | None = None,
         built = d / f"{ident}.fmu"
         if not built.is_file():
             raise ContainerError(f"fmu-manipulation-toolbox wrote no {built.name}\n{log.errors()}")
-        fix_initial_unknowns(built)
+        order = [f[:-len(_instance(""))] for f in description["fmu"]]
+        how = (method or system.method).lower()
+        _rewrite_model_description(built, lambda root: (fix_initial_unknowns(root),
+                                                         describe(root, system, how, order, files)))
         out.parent.mkdir(parents=True, exist_ok=True)
         shutil.move(str(built), out)
     return out
@@ -195,26 +223,19 @@ class _Capture(logging.Handler):
         return "\n".join(f"  {m}" for m in lines[-10:])
 
 
-def fix_initial_unknowns(fmu) -> bool:
-    """Remove the InitialUnknowns entries of outputs with ``initial="exact"`` from the modelDescription of
-    ``fmu`` (rewritten in place); True if anything changed. FMI 2 §2.2.8 / FMI 3 §2.4.8: InitialUnknowns
-    lists the outputs with initial "approx" or "calculated" only; fmu-manipulation-toolbox 2.0 lists all."""
-    fmu = Path(fmu)
-    with zipfile.ZipFile(fmu) as z:
-        members = [(i, z.read(i.filename)) for i in z.infolist()]
-    md = next(data for i, data in members if i.filename == "modelDescription.xml")
-    root = ET.fromstring(md)
+def fix_initial_unknowns(root: ET.Element) -> None:
+    """Remove the InitialUnknowns entries of outputs with ``initial="exact"`` from the modelDescription
+    ``root``. FMI 2 §2.2.8 / FMI 3 §2.4.8: InitialUnknowns lists the outputs with initial "approx" or
+    "calculated" only; fmu-manipulation-toolbox 2.0 lists all."""
     structure = root.find("ModelStructure")
     if structure is None:
-        return False
-    changed = False
+        return
     if root.get("fmiVersion", "").startswith("3"):
         by_vr = {v.get("valueReference"): v for v in root.find("ModelVariables")}
         for u in structure.findall("InitialUnknown"):
             v = by_vr.get(u.get("valueReference"))
             if v is not None and v.get("causality") == "output" and v.get("initial", "calculated") == "exact":
                 structure.remove(u)
-                changed = True
     else:
         variables = root.find("ModelVariables").findall("ScalarVariable")
         unknowns = structure.find("InitialUnknowns")
@@ -223,15 +244,80 @@ def fix_initial_unknowns(fmu) -> bool:
                 v = variables[int(u.get("index")) - 1]  # FMI 2 indices are 1-based positions
                 if v.get("causality") == "output" and v.get("initial", "calculated") == "exact":
                     unknowns.remove(u)
-                    changed = True
             if len(unknowns) == 0:  # the schema wants at least one Unknown in the element
                 structure.remove(unknowns)
-    if not changed:
-        return False
+
+
+def describe(root: ET.Element, system: System, method: str, order: list[str], files: dict[str, Path]) -> None:
+    """Give the container's variables what the embedded FMUs say of them: unit (with the FMUs'
+    UnitDefinitions), min, max, nominal and description, for the exposed ``<component>.<variable>`` and
+    the link variables ``<component>_fmu.<variable>``; the container's author, licence and copyright
+    from the FMUs, and a description naming the components, the coupling and what the container cannot."""
+    fmi3 = root.get("fmiVersion", "").startswith("3")
+    units: dict[str, ET.Element] = {}
+    info: dict[str, dict[str, ET.Element]] = {}  # component -> variable name -> its <Real> (FMI 2) element
+    heads = []
+    for name in order:
+        src = Path(system.components[name].source)
+        with zipfile.ZipFile(src) as z:
+            md = ET.fromstring(z.read("modelDescription.xml"))
+        heads.append(md)
+        for u in md.iter("Unit"):
+            units.setdefault(u.get("name"), u)
+        info[name] = {v.get("name"): v for v in md.find("ModelVariables")}
+    used = set()
+    for v in root.find("ModelVariables"):
+        comp, _, var = (v.get("name") or "").partition(".")
+        comp = comp[:-len(INSTANCE_SUFFIX)] if comp.endswith(INSTANCE_SUFFIX) and comp[:-len(INSTANCE_SUFFIX)] in info else comp
+        src = info.get(comp, {}).get(var)
+        if src is None:
+            continue
+        if src.get("description"):
+            v.set("description", f"{comp}: {src.get('description')}")
+        typed = next((e for e in src if e.tag in ("Real", "Integer")), None)  # the FMUs' FMI 2 type element
+        if typed is None:
+            continue
+        target = v if fmi3 else v.find(typed.tag)
+        if target is None:
+            continue
+        for attr in ("unit", "min", "max", "nominal"):
+            if typed.get(attr) is not None:
+                target.set(attr, typed.get(attr))
+        if typed.get("unit"):
+            used.add(typed.get("unit"))
+    if used:
+        defs = root.find("UnitDefinitions")
+        if defs is None:
+            defs = ET.Element("UnitDefinitions")
+            anchor = root.find("CoSimulation")
+            root.insert(list(root).index(anchor) + 1 if anchor is not None else 0, defs)
+        have = {u.get("name") for u in defs}
+        for n in sorted(used - have):
+            if n in units:
+                defs.append(units[n])
+    head = heads[0]
+    for attr in ("author", "license", "copyright"):
+        if head.get(attr):
+            root.set(attr, head.get(attr))
+    parts = ", ".join(f"{n} ({Path(system.components[n].source).name})" for n in order)
+    how = ("parallel: every FMU steps on the outputs of the last communication point (Jacobi)"
+           if not CONTAINER_METHODS[method] else f"sequential in the order {', '.join(order)} (Gauss-Seidel)")
+    root.set("description", f"turbobearing co-simulation system {system.name!r} as one FMU container "
+                            f"(fmu-manipulation-toolbox): {parts}; coupling {how}, communication step "
+                            f"{float(system.step):g} s. turbobearing's default interface coupling and the implicit "
+                            "one need turbobearing.cosim.Master; no FMU state get/set.")
+
+
+def _rewrite_model_description(fmu: Path, edit) -> None:
+    """Apply ``edit(root)`` to the modelDescription of ``fmu`` (rewritten in place)."""
+    with zipfile.ZipFile(fmu) as z:
+        members = [(i, z.read(i.filename)) for i in z.infolist()]
+    md = next(data for i, data in members if i.filename == "modelDescription.xml")
+    root = ET.fromstring(md)
+    edit(root)
     text = ET.tostring(root, encoding="UTF-8", xml_declaration=True)
     tmp = fmu.with_name(fmu.name + ".tmp")
     with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
         for info, data in members:
             z.writestr(info, text if info.filename == "modelDescription.xml" else data)
     tmp.replace(fmu)
-    return True

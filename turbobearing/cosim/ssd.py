@@ -1,6 +1,7 @@
 """SSP 1.0 system structure files (.ssd) for co-simulation systems: written for other hosts, read back.
 
-* Components with Connectors typed from each FMU's modelDescription, Connections, start values as
+* Components with Connectors typed from each FMU's modelDescription (with units, defined in ssd:Units
+  from the FMUs' UnitDefinitions), Connections, start values as
   ParameterBindings to ``<component>_start.ssv`` files (inline ParameterValues are valid SSP but
   segfault libcosim 0.0.6), ``ssd:DefaultExperiment``.
 * Master settings (method, order, step) go to a system annotation ``org.turbobearing.cosim`` (SSP 1.0 has
@@ -61,10 +62,31 @@ def _q(prefix, tag):
     return f"{{{NS[prefix]}}}{tag}"
 
 
-def _fmu_connectors(fmu):
+def _fmu_connectors(fmu, units: dict):
+    """The FMU's connectors (name, causality, type, unit); its unit definitions go into ``units``."""
     md = read_model_description(fmu, validate=False)
+    for u in md.unitDefinitions:
+        units.setdefault(u.name, u.baseUnit)
     return [(v.name, v.causality, v.type, v.unit) for v in md.modelVariables
             if v.causality in ("input", "output", "parameter")]
+
+
+_BASE_UNIT_ATTRS = ("kg", "m", "s", "A", "K", "mol", "cd", "rad", "factor", "offset")
+
+
+def _units_element(units: dict) -> ET.Element:
+    """ssd:Units: every unit a connector names, with its SI base units (SSP 1.0 §5.4, the FMI 2 form)."""
+    el = ET.Element(_q("ssd", "Units"))
+    for name in sorted(units):
+        base = units[name]
+        attrs = {}
+        for a in _BASE_UNIT_ATTRS:
+            value = getattr(base, a, None) if base is not None else None
+            default = 1.0 if a == "factor" else 0.0
+            if value is not None and float(value) != default:
+                attrs[a] = repr(float(value)) if a in ("factor", "offset") else str(int(float(value)))
+        ET.SubElement(ET.SubElement(el, _q("ssc", "Unit"), {"name": name}), _q("ssc", "BaseUnit"), attrs)
+    return el
 
 
 def write_ssd(system: System, path, fmu_dir=None, inline_parameters=False):
@@ -76,6 +98,8 @@ def write_ssd(system: System, path, fmu_dir=None, inline_parameters=False):
         "license": "MIT", "description": f"Written for the {COUPLING_NOTE.get(system.method, system.method)}"})
     sysel = ET.SubElement(root, _q("ssd", "System"), {"name": system.name})
     elements = ET.SubElement(sysel, _q("ssd", "Elements"))
+    units: dict = {}  # unit name -> base unit, from the FMUs' UnitDefinitions
+    used: set[str] = set()
     for comp in system.components.values():
         fmu = Path(comp.source)
         ce = ET.SubElement(elements, _q("ssd", "Component"), {
@@ -85,9 +109,11 @@ def write_ssd(system: System, path, fmu_dir=None, inline_parameters=False):
             "source": f"{fmu_dir}/{fmu.name}" if fmu_dir else
                       Path(os.path.relpath(fmu.resolve(), path.resolve().parent)).as_posix()})
         conns = ET.SubElement(ce, _q("ssd", "Connectors"))
-        connectors = _fmu_connectors(fmu)
+        connectors = _fmu_connectors(fmu, units)
         types = {name: typ for name, _, typ, _ in connectors}
         for name, causality, typ, unit in connectors:
+            if unit:
+                used.add(unit)
             c = ET.SubElement(conns, _q("ssd", "Connector"), {"name": name, "kind": causality})
             ET.SubElement(c, _q("ssc", typ), {"unit": unit} if unit else {})
         if comp.start_values:
@@ -122,6 +148,8 @@ def write_ssd(system: System, path, fmu_dir=None, inline_parameters=False):
     if system.order:
         attrs["order"] = " ".join(system.order)
     ET.SubElement(ann, _q("tb", "Master"), attrs)
+    if used:
+        root.append(_units_element({u: units.get(u) for u in used}))
     de = {"startTime": repr(system.start_time)}
     if system.stop_time is not None:
         de["stopTime"] = repr(system.stop_time)
