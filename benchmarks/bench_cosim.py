@@ -9,7 +9,9 @@
    reference (relative to the largest |x_ref|), the ring speed deviation and the dominant frequency of
    the nose motion; a run whose component refuses a step (journal outside the clearance) is unstable.
 2. ``--runup S`` (0 skips): run-up wall time, co-simulation (FMI and in process) against the monolithic
-   run-up, measured here, and where the microseconds of a communication step go.
+   run-up, measured here, and where the microseconds of a communication step go. ``--fmi-calls S``: the
+   interface coupling through FMI at 5 us, the master's direct library calls against FMPy's wrapper
+   methods (the baseline), alternating in one process.
 3. ``--runup-accuracy S``: the first S s of the default run-up co-simulated with the interface coupling
    (in process) against the monolithic run at rtol 1e-6: nose peak-to-peak, ring speed and the strongest
    sub-synchronous frequency per 50 ms window, wall-time ratio.
@@ -80,6 +82,8 @@ def main(argv=None):
     ap.add_argument("--speed", type=float, default=20000.0)
     ap.add_argument("--duration", type=float, default=0.02)
     ap.add_argument("--runup", type=float, default=0.08, help="run-up duration for the timing (s)")
+    ap.add_argument("--fmi-calls", type=float, default=0.0,
+                    help="run-up duration (s) for the FMI-call timing at 5 us: direct calls against FMPy's wrappers (0: skip)")
     ap.add_argument("--steps", default="2.5e-6,5e-6,1e-5,2e-5,4e-5")
     ap.add_argument("--methods", default="jacobi,gauss-seidel,implicit,interface", help="couplings of part 1 ('': skip)")
     ap.add_argument("--runup-accuracy", type=float, default=0.0,
@@ -101,6 +105,8 @@ def main(argv=None):
         step_accuracy(model, fmus, a.speed, a.duration, methods, [float(h) for h in a.steps.split(",")])
     if a.runup > 0:
         run_up_timing(model, fmus, a.runup)
+    if a.fmi_calls > 0:
+        fmi_call_timing(model, fmus, a.fmi_calls)
     if a.runup_accuracy > 0:
         runup_accuracy(model, fmus, a.runup_accuracy, [float(h) for h in a.runup_steps.split(",")])
     if a.reference_tolerance > 0:
@@ -125,6 +131,73 @@ def step_accuracy(model, fmus, rpm, duration, methods, steps):
                       f"{c['eps_end']:+.2%} | {rec.stats['us_per_step']:.0f} |", flush=True)
             except CosimError as e:
                 print(f"| {method} | {h:g} | unstable: {str(e).splitlines()[-1].strip()[:90]} | | | | | |", flush=True)
+
+
+class _FmpyWrapperSlave:
+    """The baseline of the per-step FMI calls: through FMPy's wrapper methods (``FMU2Slave.fmi2GetReal``
+    etc.: a dictionary lookup, a logger test and a status check raising an exception per call), as the
+    master made them before it called the library's functions directly."""
+
+    @staticmethod
+    def make():
+        import ctypes
+
+        from fmpy.fmi1 import FMICallException
+        from fmpy.fmi2 import fmi2ValueReference
+
+        from turbobearing.cosim.slaves import FmuSlave
+
+        class Slave(FmuSlave):
+            def reader(self, vrs, buf):
+                return self._wrapped(self.f.fmi2GetReal, vrs, buf)
+
+            def writer(self, vrs, buf):
+                return self._wrapped(self.f.fmi2SetReal, vrs, buf)
+
+            def _wrapped(self, fn, vrs, buf):
+                n = len(vrs)
+                arr = (fmi2ValueReference * n)(*vrs)
+                ptr = buf.ctypes.data_as(ctypes.POINTER(ctypes.c_double))
+                comp = self.f.component
+                return lambda: fn(comp, arr, n, ptr)
+
+            def do_step(self, t, h):
+                self.time = t
+                try:
+                    self.f.fmi2DoStep(self._comp, t, h, 1)
+                except FMICallException as e:
+                    self._failed("doStep", e.status)
+        return Slave
+
+
+def fmi_call_timing(model, fmus, duration, h=5e-6, repeats=3):
+    """The run-up's first ``duration`` s, interface coupling through FMI at ``h``: us per communication
+    step with the master's direct library calls against FMPy's wrapper methods, alternating in one
+    process (best of ``repeats``; the machine is shared: see the load printed)."""
+    import os
+
+    from turbobearing.cosim import master as M
+
+    direct = M.FmuSlave
+    wrapped = _FmpyWrapperSlave.make()
+    cosimulate(model, fmus, 2 * h * 20, h, "interface", None, record_every=10)  # compile / load
+    best = {"FMPy wrappers": np.inf, "direct calls": np.inf}
+    parts = {}
+    for _ in range(repeats):
+        for label, cls in (("FMPy wrappers", wrapped), ("direct calls", direct)):
+            M.FmuSlave = cls
+            try:
+                s = cosimulate(model, fmus, duration, h, "interface", None, record_every=10).stats
+            finally:
+                M.FmuSlave = direct
+            if s["us_per_step"] < best[label]:
+                best[label] = s["us_per_step"]
+                parts[label] = ", ".join(f"{k[3:]} {v:.0f}" for k, v in s.items() if k.startswith("us_") and k != "us_per_step")
+    print(f"\n## FMI calls per communication step: interface coupling through FMI, h = {h:g} s, run-up first {duration:g} s "
+          f"(load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores)")
+    for label, us in best.items():
+        print(f"{label}: {us:.1f} us/step ({parts[label]})")
+    print(f"ratio direct / wrappers: {best['direct calls'] / best['FMPy wrappers']:.3f}")
 
 
 def run_up_timing(model, fmus, duration):

@@ -94,7 +94,9 @@ class FmuSlave:
         guard_pythonfmu_exit(self.f.dll._name)
         self.fatal = False
         self.time = 0.0
-        self._do_step = self.f.fmi2DoStep
+        # the per-step calls go to the library's functions directly (FMPy sets their argtypes; its
+        # wrapper methods add a lookup, a logger test and an exception per call: ~1 us each, 11 calls a step)
+        self._do_step = self.f.dll.fmi2DoStep
         self._comp = self.f.component
 
     def _log(self, env, instance, status, category, message):
@@ -119,9 +121,8 @@ class FmuSlave:
         try:
             return fn(*args)
         except FMICallException as e:
-            if e.status >= 4:
-                self.fatal = True
-            raise CosimError(f"{self.name}: {what} returned {STATUS[e.status]} at t={self.time:.9g}\n{self.last_errors()}") from None
+            status = e.status
+        self._failed(what, status)
 
     def set_start(self, values: dict):
         reals = {k: v for k, v in values.items() if self.type_of(k) == "Real"}
@@ -142,29 +143,37 @@ class FmuSlave:
         self.call("exitInitializationMode", self.f.exitInitializationMode)
 
     def reader(self, vrs, buf):
-        return self._transfer(self.f.fmi2GetReal, vrs, buf)
+        return self._transfer(self.f.dll.fmi2GetReal, "getReal", vrs, buf)
 
     def writer(self, vrs, buf):
-        return self._transfer(self.f.fmi2SetReal, vrs, buf)
+        return self._transfer(self.f.dll.fmi2SetReal, "setReal", vrs, buf)
 
-    def _transfer(self, fn, vrs, buf):
-        """A closure moving the values of ``vrs`` between the FMU and ``buf`` (pre-built ctypes arguments)."""
+    def _transfer(self, fn, what, vrs, buf):
+        """A closure moving the values of ``vrs`` between the FMU and ``buf`` (pre-built ctypes arguments,
+        the library's function called directly)."""
         from fmpy.fmi2 import fmi2ValueReference
         n = len(vrs)
         arr = (fmi2ValueReference * n)(*vrs)
         ptr = buf.ctypes.data_as(ctypes.POINTER(ctypes.c_double))
         comp = self.f.component
-        return lambda: fn(comp, arr, n, ptr)
+
+        def move():
+            status = fn(comp, arr, n, ptr)
+            if status > 1:  # above fmi2Warning
+                self._failed(what, status)
+        return move
+
+    def _failed(self, what, status):
+        if status >= 4:
+            self.fatal = True
+        name = STATUS[status] if 0 <= status < len(STATUS) else str(status)
+        raise CosimError(f"{self.name}: {what} returned {name} at t={self.time:.9g}\n{self.last_errors()}")
 
     def do_step(self, t, h):
-        from fmpy.fmi1 import FMICallException
         self.time = t
-        try:
-            self._do_step(self._comp, t, h, 1)
-        except FMICallException as e:
-            if e.status >= 4:
-                self.fatal = True
-            raise CosimError(f"{self.name}: doStep returned {STATUS[e.status]} at t={t:.9g}\n{self.last_errors()}") from None
+        status = self._do_step(self._comp, t, h, 1)
+        if status > 1:
+            self._failed("doStep", status)
 
     def get_state(self):
         return self.call("getFMUstate", self.f.getFMUstate)
