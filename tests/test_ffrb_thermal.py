@@ -7,7 +7,7 @@ import pytest
 
 from turbobearing.bearings import ffrb_thermal as tf
 from turbobearing.bearings.floating_ring import FloatingRingBearing, steady_state
-from turbobearing.bearings.specs import SpeedTable
+from turbobearing.bearings.specs import TemperatureTable
 from turbobearing.errors import ModelFileError, ParameterError
 from turbobearing.model.loader import load_model, parse_model, read_model_text
 from turbobearing.units import RPM
@@ -81,7 +81,7 @@ def test_inlet_mixing_balance():
 
 def test_temperature_tables_over_speed_are_interpolated_and_held():
     """Prescribed temperatures over speed (seed 003's method): linear between the points, end values beyond."""
-    tab = SpeedTable((50000 * RPM, 150000 * RPM), (387.15, 401.15))
+    tab = TemperatureTable((50000 * RPM, 150000 * RPM), (387.15, 401.15))
     spec = with_thermal(inner_film=tab, outer_film=378.15)
     b = FloatingRingBearing(spec)
     for rpm, expect in ((30000, 387.15), (100000, 394.15), (150000, 401.15)):
@@ -115,7 +115,7 @@ def test_bad_thermal_spec_in_python():
     with pytest.raises(ParameterError, match=r"thermal\.housing_conductance_W_per_K"):
         with_thermal(housing_conductance=-1.0)
     with pytest.raises(ParameterError, match="strictly increasing"):
-        with_thermal(shaft=SpeedTable((2000.0, 1000.0), (400.0, 410.0)))
+        with_thermal(shaft=TemperatureTable((2000.0, 1000.0), (400.0, 410.0)))
 
 
 def test_computed_oil_temperature_beyond_the_viscosity_law_is_flagged():

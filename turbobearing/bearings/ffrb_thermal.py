@@ -44,7 +44,7 @@ import math
 import numpy as np
 from numba import njit
 
-from turbobearing.bearings.specs import SpeedTable, ThermalSpec
+from turbobearing.bearings.specs import TemperatureTable, ThermalSpec
 from turbobearing.lubricant import oil_conductivity
 
 # --- packed thermal block (offsets into the block); temperature tables follow the head -------------------
@@ -65,7 +65,7 @@ EPS_T = 1e-300
 def _table(t) -> np.ndarray:
     if t is None:
         return np.zeros(1)
-    if isinstance(t, SpeedTable):
+    if isinstance(t, TemperatureTable):
         return np.concatenate([[len(t.speeds)], t.speeds, t.values])
     return np.array([1.0, 0.0, float(t)])
 

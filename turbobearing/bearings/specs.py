@@ -89,7 +89,7 @@ class FeedHoles:
 
 
 @dataclass(frozen=True)
-class SpeedTable:
+class TemperatureTable:
     """A temperature (K) given over shaft speed (rad/s): linear between the points, the end values held
     beyond them (seed 003 Table 3 gives two speeds)."""
 
@@ -109,14 +109,14 @@ class SpeedTable:
             check_range(f"{name}.C[{i}]", v - ZERO_CELSIUS, lo_c, hi_c, unit=" °C")
 
 
-Temperature = float | SpeedTable | None  # K, K over speed, or not given
+Temperature = float | TemperatureTable | None  # K, K over speed, or not given
 
 
 def temperature_at(t: Temperature, speed: float) -> float | None:
     """A given temperature (K) at shaft ``speed`` (rad/s); None when not given."""
     if t is None:
         return None
-    return t(speed) if isinstance(t, SpeedTable) else float(t)
+    return t(speed) if isinstance(t, TemperatureTable) else float(t)
 
 
 # Solid parts may be hotter than the oil can be (a turbine-side housing); oil temperatures are held to
@@ -129,7 +129,7 @@ OIL_RANGE_C = (T_MIN_C, T_MAX_C)
 class ThermalSpec:
     """Temperatures of the parts, their expansion coefficients (1/K) and the heat-path data.
 
-    Each temperature is a number (K), a ``SpeedTable`` over shaft speed or None. ``shaft`` and ``housing``
+    Each temperature is a number (K), a ``TemperatureTable`` over shaft speed or None. ``shaft`` and ``housing``
     given are boundary temperatures (seed 003 Table 3); omitted, the part is a lumped node whose only
     heat path is its film (an adiabatic wall at that film's temperature). ``inner_film`` / ``outer_film``
     given are prescribed (seed 003's method); omitted, they follow from the heat balance of
@@ -164,7 +164,7 @@ class ThermalSpec:
                                   ("inner_film", self.inner_film, OIL_RANGE_C),
                                   ("outer_film", self.outer_film, OIL_RANGE_C)):
             key = f"{where} thermal.{name}_C"
-            if isinstance(t, SpeedTable):
+            if isinstance(t, TemperatureTable):
                 t.check(key, lo, hi)
             elif t is not None:
                 check_range(key, t - ZERO_CELSIUS, lo, hi, unit=" °C")

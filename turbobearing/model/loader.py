@@ -23,7 +23,7 @@ from turbobearing.bearings.specs import (
     OIL_RANGE_C,
     PART_RANGE_C,
     LinearCoefficients,
-    SpeedTable,
+    TemperatureTable,
     ThermalSpec,
     ThrustSpec,
 )
@@ -301,7 +301,7 @@ def _temperature(t: Table, key: str, lo: float, hi: float):
             raise t.error(key, f"needs speed_rpm and C of the same length >= 1 (got {len(speeds)} and {len(values)})")
         if any(b <= a for a, b in zip(speeds, speeds[1:])):
             raise t.error(f"{key}.speed_rpm", f"= {speeds} must be strictly increasing")
-        return SpeedTable(tuple(v * RPM for v in speeds), tuple(celsius_to_kelvin(v) for v in values))
+        return TemperatureTable(tuple(v * RPM for v in speeds), tuple(celsius_to_kelvin(v) for v in values))
     v = t.number(key, None, lo=lo, hi=hi)
     return None if v is None else celsius_to_kelvin(v)
 
