@@ -7,6 +7,8 @@ turbobearing cache (``TURBOBEARING_CACHE`` or ``~/.cache/turbobearing``), so a s
 
 from __future__ import annotations
 
+import functools
+import math
 import tempfile
 from pathlib import Path
 
@@ -24,6 +26,29 @@ def _built_fmus(model="tc-ffrb") -> Path:
     if not all((dest / f"{n}.fmu").is_file() for n in build.fmus_for(load_model(model))):
         build.build_all(dest, model=model, check=False)
     return dest
+
+
+@functools.lru_cache(maxsize=None)
+def _steady_journal(model="tc-ffrb", index=0, rpm=20000.0) -> tuple[float, float]:
+    """Where a bearing FMU's steady start puts the journal of bearing ``index`` at ``rpm`` (the library's
+    start state under the rotor's static load, what the FMU starts from): tests place journals relative to
+    it, not at fixed points (a fed full outer film carries the load sideways: tc-ffrb's turbine ring starts
+    24 µm off centre at 20 krpm, beyond the 15 µm inner clearance from the housing centre)."""
+    from turbobearing.bearings.factory import build_bearings
+    from turbobearing.model.loader import load_model
+    from turbobearing.system.assembly import AssembledSystem
+
+    m = load_model(model)
+    load = AssembledSystem(m, n_modes=None).static_loads()[index]
+    journal = build_bearings(m)[index].start_state(load, rpm * math.pi / 30)[1]
+    return float(journal[0]), float(journal[1])
+
+
+@pytest.fixture(scope="session")
+def steady_journal():
+    """``steady_journal(model="tc-ffrb", index=0, rpm=20000.0)`` -> (x, y) of that bearing's journal at
+    its FMU's steady start."""
+    return _steady_journal
 
 
 @pytest.fixture(scope="session")

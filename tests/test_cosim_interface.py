@@ -141,14 +141,15 @@ def test_cosim_command_runs_the_decomposed_system_with_the_interface_coupling(tm
         assert np.abs(x - xr).max() < 1e-3 * np.abs(xr).max()
 
 
-def test_bearing_refuses_interface_signals_that_are_no_journal_model(model):
+def test_bearing_refuses_interface_signals_that_are_no_journal_model(model, steady_journal):
     from turbobearing.cosim.bearing import FloatingRingComponent
     from turbobearing.cosim.component import CosimInputError
 
     c = FloatingRingComponent(model.source)
     c.initialize(0.0)
     w = RPM * math.pi / 30
-    c.set([c.vr(n) for n in ("journal.x", "journal.y", "journal.vx", "journal.vy", "shaft.speed")], [0.0, -3e-6, 0.0, 0.0, w])
+    x, y = steady_journal(rpm=RPM)
+    c.set([c.vr(n) for n in ("journal.x", "journal.y", "journal.vx", "journal.vy", "shaft.speed")], [x, y, 0.0, 0.0, w])
     sig = dict(zip(IM.NAMES, np.zeros(IM.N_SIGNALS)))
     sig.update({"interface.compliance.xx": 65.0, "interface.compliance.yy": 65.0})
     c.set([c.vr(n) for n in sig], list(sig.values()))

@@ -61,19 +61,30 @@ def test_system_fmu_validates_and_equals_the_monolithic_run(fmus):
 
 
 def test_displaced_housings_carry_the_rotor_with_them():
-    model = load_model("tc-ffrb")
+    """Housing displacement inputs move the rotor with them. tc-ffrb's fed outer films (0.5 MPa) whirl at
+    30 krpm, so its journals never settle about the new housing centre (measured over the last 20 ms:
+    3.6 / 8.1 µm of 10); with the supply pressure off the films cavitate, the rings settle in ~40 ms
+    (measured 10.10 / 10.23 µm) and the test sees the coupling rather than the whirl."""
+    import tomllib
+
+    from turbobearing.cosim.toml_write import dumps
+    from turbobearing.model.loader import read_model_text
+    from turbobearing.studies.overrides import apply
+
+    text = dumps(apply(tomllib.loads(read_model_text("tc-ffrb")[0]),
+                       {"turbine.supply_pressure_MPa": 0.0, "compressor.supply_pressure_MPa": 0.0}))
 
     def run(dx):
-        c = TurbochargerComponent(model.source)
+        c = TurbochargerComponent(text)
         c.set([c.vr("operation.from_rpm"), c.vr("operation.to_rpm")], [RPM, RPM])
         c.initialize(0.0)
         c.set([c.vr("turbine.housing.x"), c.vr("compressor.housing.x")], [dx, dx])
         out = []
-        for k in range(200):  # 20 ms
+        for k in range(400):  # 40 ms
             c.step(k * H, H)
             out.append(c.get([c.vr("turbine.journal.x"), c.vr("compressor.journal.x"),
                               c.vr("turbine.housing_force.y"), c.vr("compressor.housing_force.y")]))
-        return np.array(out)[100:].mean(axis=0)  # the last 10 ms
+        return np.array(out)[200:].mean(axis=0)  # the last 20 ms
 
     still, moved = run(0.0), run(10e-6)
     shift = moved[:2] - still[:2]

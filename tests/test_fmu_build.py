@@ -74,8 +74,18 @@ def _init_bearing(fmus):
     return f, vr, msgs
 
 
-def _set_kin(f, vr, x=0.0, y=-5e-6, speed=20000 * math.pi / 30):
-    f.setReal([vr[n] for n in ("journal.x", "journal.y", "journal.vx", "journal.vy", "shaft.speed")], [x, y, 0.0, 0.0, speed])
+JOURNAL = [0.0, 0.0]  # the journal at the bearing's steady start (filled by _journal_start)
+
+
+@pytest.fixture(scope="module", autouse=True)
+def _journal_start(steady_journal):
+    JOURNAL[:] = steady_journal()
+
+
+def _set_kin(f, vr, dx=0.0, dy=0.0, speed=20000 * math.pi / 30):
+    """The journal ``dx``, ``dy`` from its steady start, at rest, at ``speed``."""
+    f.setReal([vr[n] for n in ("journal.x", "journal.y", "journal.vx", "journal.vy", "shaft.speed")],
+              [JOURNAL[0] + dx, JOURNAL[1] + dy, 0.0, 0.0, speed])
 
 
 def test_bearing_fmu_bad_inputs_give_discard_naming_the_variable(fmus):
@@ -96,7 +106,7 @@ def test_bearing_fmu_bad_inputs_give_discard_naming_the_variable(fmus):
     with pytest.raises(FMICallException):
         f.doStep(1e-5, 1e-5)
     assert "journal.x = inf is not finite" in msgs[-1]
-    _set_kin(f, vr, x=60e-6)  # far outside the 15 µm inner clearance
+    _set_kin(f, vr, dx=60e-6)  # far outside the 15 µm inner clearance
     with pytest.raises(FMICallException):
         f.doStep(1e-5, 1e-5)
     assert "journal.x" in msgs[-1] and "outside the inner clearance" in msgs[-1]
@@ -132,7 +142,7 @@ def test_fmu_state_rollback_and_serialisation_are_exact(fmus):
     _set_kin(f, vr)
     outs = [vr[n] for n in ("force.x", "force.y", "ring.speed", "inner.temperature", "stiffness.xy")]
     for k in range(20):
-        _set_kin(f, vr, y=-5e-6 + 1e-7 * math.sin(k))
+        _set_kin(f, vr, dy=1e-7 * math.sin(k))
         f.doStep(k * h, h)
     state = f.getFMUstate()
     blob = f.serializeFMUstate(state)
@@ -140,7 +150,7 @@ def test_fmu_state_rollback_and_serialisation_are_exact(fmus):
     def run():
         rows = []
         for k in range(20, 30):
-            _set_kin(f, vr, y=-5e-6 + 1e-7 * math.sin(k))
+            _set_kin(f, vr, dy=1e-7 * math.sin(k))
             f.doStep(k * h, h)
             rows.append(f.getReal(outs))
         return np.array(rows)

@@ -24,9 +24,14 @@ import pytest
 OK, DISCARD, ERROR = 0, 2, 3
 W = 20000 * math.pi / 30
 KIN = ("journal.x", "journal.y", "journal.vx", "journal.vy", "shaft.speed")
-GOOD = dict(zip(KIN, (0.0, -5e-6, 0.0, 0.0, W)))
+GOOD: dict = {}  # good inputs: the journal at the bearing's steady start (filled by _good_inputs)
 OUTS = ("force.x", "force.y", "ring.speed", "inner.temperature", "friction_torque")
 H = 1e-5
+
+
+@pytest.fixture(scope="module", autouse=True)
+def _good_inputs(steady_journal):
+    GOOD.update(zip(KIN, (*steady_journal(), 0.0, 0.0, W)))
 
 
 @pytest.fixture(scope="module")

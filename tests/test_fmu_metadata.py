@@ -61,10 +61,11 @@ def _declared_in(fmu):
     return {u.variable.name: {d.name for d in u.dependencies} for u in md.outputs}
 
 
-def test_bearing_dependencies_are_measured_and_declared(source, fmus):
+def test_bearing_dependencies_are_measured_and_declared(source, fmus, steady_journal):
     c = FloatingRingComponent(source)
     c.initialize(0.0)
-    kin = {"journal.x": 1e-6, "journal.y": -5e-6, "journal.vx": 1e-3, "journal.vy": -2e-3, "shaft.speed": W,
+    x, y = steady_journal()
+    kin = {"journal.x": x + 1e-6, "journal.y": y - 1e-6, "journal.vx": 1e-3, "journal.vy": -2e-3, "shaft.speed": W,
            "housing.x": 1e-7, "housing.y": -1e-7, "housing.vx": 1e-4, "housing.vy": 1e-4}
     c.set([c.vr(n) for n in kin], list(kin.values()))
     for k in range(3):
@@ -140,7 +141,8 @@ def test_model_description_tells_the_truth(fmus):
     assert v["inner.h_min"].description == "inner film (journal-ring): minimum film thickness"
 
 
-def test_two_builds_from_different_model_files_meet_in_one_host(fmus, tmp_path, fmi2_instance, console_script):
+def test_two_builds_from_different_model_files_meet_in_one_host(fmus, tmp_path, fmi2_instance, console_script,
+                                                                 steady_journal):
     """FloatingRingBearing.fmu of tc-ffrb and of a copy with a larger inner clearance, built by the
     installed command from outside the checkout: two model identifiers, two binaries, in one process,
     each computing with its own model."""
@@ -157,9 +159,10 @@ def test_two_builds_from_different_model_files_meet_in_one_host(fmus, tmp_path, 
     b = fmi2_instance(other, "b")
     try:
         assert a.md.coSimulation.modelIdentifier != b.md.coSimulation.modelIdentifier
-        kin = {"journal.x": 0.0, "journal.y": -5e-6, "journal.vx": 0.0, "journal.vy": 0.0, "shaft.speed": W}
         out = []
-        for f in (a, b):
+        for f, m in ((a, "tc-ffrb"), (b, str(tmp_path / "wide.toml"))):
+            x, y = steady_journal(m)
+            kin = {"journal.x": x, "journal.y": y, "journal.vx": 0.0, "journal.vy": 0.0, "shaft.speed": W}
             assert f.init() == 0 and f.set(kin) == 0 and f.step(0.0, 1e-5) == 0
             st, vals = f.get(["inner.clearance", "force.y"])
             assert st == 0

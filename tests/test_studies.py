@@ -247,7 +247,7 @@ def test_key_paths_and_grooves():
     assert names("inner.axial_groove.depth_um") == ["turbine.inner.axial_groove[0].depth_um", "compressor.inner.axial_groove[0].depth_um"]
     assert names("compressor.inner.clearance_um") == ["compressor.inner.clearance_um"]
     assert names("body[2].mass_kg") == ["body[2].mass_kg"]
-    assert names("thermal.conductance_W_per_K") == ["turbine.thermal.conductance_W_per_K", "compressor.thermal.conductance_W_per_K"]
+    assert names("thermal.ring_conductivity_W_per_mK") == ["turbine.thermal.ring_conductivity_W_per_mK", "compressor.thermal.ring_conductivity_W_per_mK"]
     # four grooves written as four tables: the same model, and each groove its own parameter
     wide = ov.expand_grooves(data)
     assert [b.inner.axial_grooves for b in parse_model(dumps(wide)).bearings] == [b.inner.axial_grooves for b in parse_model(text).bearings]

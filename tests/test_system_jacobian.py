@@ -36,8 +36,10 @@ def central_jacobian(s, t, y, rtol):
     atol = s.atol(rtol)
     J = np.zeros((y.size, y.size))
     # the thrust bearing's friction torque reaches dΩ/dt over I_p beside the drive terms, so a change of the
-    # axial coordinate by 1e-6 of its size drowns in their rounding there: 1e-4 (the torque is smooth in z)
-    axial = {s.rotor.dof(b.node, "z") for b in s.bearings if b.axial}
+    # axial coordinate or its velocity by 1e-6 of its size drowns in their rounding there: 1e-4 (the torque
+    # is smooth in z and vz; measured for vz: -185.8 / -210.5 / -216.71 / -216.34 / -216.38 at 1e-7 … 1e-3)
+    z = {s.rotor.dof(b.node, "z") for b in s.bearings if b.axial}
+    axial = z | {j + s.n for j in z}
     for j in range(y.size):
         d = (1e-4 if j in axial else 1e-6) * max(abs(y[j]), atol[j] / rtol)
         yp, ym = y.copy(), y.copy()
