@@ -115,13 +115,16 @@ def test_bearing_start_does_not_depend_on_when_the_host_reads(bearing):
     _recovers(b, s1, ref)
 
 
-def test_bearing_without_a_steady_start_is_refused_not_fatal(bearing):
-    # first shaft.speed 0.1 rad/s: no steady operating point, reported when read and at the step
+def test_bearing_creeping_start_rests_on_its_asperities(bearing, steady_journal):
+    # first shaft.speed 0.1 rad/s: no steady operating point exists there, the bearing starts resting on
+    # its films' asperities (Bearing.start_state) and steps with the journal where it rests
     b, s0, s1, ref = bearing
     b.f.setFMUstate(s0)
-    b.set({**GOOD, "shaft.speed": 0.1})
-    assert b.get(OUTS)[0] == ERROR and "no steady operating point found at 1 rpm" in b.last()
-    assert b.step(0.0, H) == DISCARD and "no steady operating point" in b.last()
+    x, y = steady_journal(rpm=0.1 * 30 / math.pi)
+    b.set({**GOOD, "journal.x": x, "journal.y": y, "shaft.speed": 0.1})
+    st, out = b.get(OUTS)
+    assert st == OK and all(map(math.isfinite, out))
+    assert b.step(0.0, H) == OK
     _recovers(b, s1, ref)
 
 
@@ -144,10 +147,12 @@ def test_failed_initialisation_is_an_error_and_reset_recovers(fmus, fmi2_instanc
         b.set(GOOD)
         assert b.step(0.0, H) == ERROR and "not initialised: exitInitializationMode failed" in b.last()
         assert b.dll.fmi2Reset(b.c) == OK
-        # a static load the films cannot carry: the start is refused when read and at the step
-        assert b.init({"init.load.y": -1000.0}) == OK
-        b.set(GOOD)
-        assert b.get(OUTS)[0] == ERROR and "under load (0, -1e+03) N" in b.last()
+        # a creeping first speed (no steady operating point) and smooth films (no asperities to rest on):
+        # the start is refused when read and at the step
+        smooth = {f"{film}.roughness_{side}_um": 0.0 for film in ("inner", "outer") for side in ("inner", "outer")}
+        assert b.init(smooth) == OK
+        b.set({**GOOD, "shaft.speed": 0.1})
+        assert b.get(OUTS)[0] == ERROR and "no steady operating point found at 1 rpm" in b.last()
         assert b.step(0.0, H) == DISCARD
         assert b.dll.fmi2Reset(b.c) == OK
         # a host that never sets the required inputs: Error at the first step, not a silent stop

@@ -636,8 +636,15 @@ def steady_state(bearing: FloatingRingBearing, load, speed, housing=(0.0, 0.0), 
         kin = kinematics((jour[0], jour[1], 0.0, 0.0), speed, (housing[0], housing[1], 0.0, 0.0))
         return state, kin
 
+    far = np.full(7, 1e6)  # the residual of a trial point the root finder ran off to (not a root)
+
     def residual(u):
-        state, kin = unpack(u)
+        if not np.all(np.isfinite(u)):
+            return far
+        try:
+            state, kin = unpack(u)
+        except ParameterError:  # a trial temperature outside the oil's range
+            return far
         ds, out = bearing.evaluate(state, kin, ws)
         return np.array([
             (out[OUT_FX] + wx) / f_scale,
