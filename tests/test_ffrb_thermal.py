@@ -71,6 +71,68 @@ def test_an_omitted_shaft_is_an_adiabatic_lumped_node():
     assert o["ring.heat_conducted"] > 0
 
 
+def test_the_shaft_path_is_the_axial_conduction_of_the_elements_to_the_nearer_rotor_end():
+    """tc-ffrb with shaft_conductivity_W_per_mK = 45: 1 / Σ L / (k A) by hand over the turbine hub (nodes 0-6)
+    and the compressor stub (nodes 14-25)."""
+    text = FFRB.replace(THERMAL, THERMAL + "shaft_conductivity_W_per_mK = 45.0\n", 1)
+    m = parse_model(text.replace("[bearing.thermal]       # seed 003 Table 3, compressor side\n",
+                                 "[bearing.thermal]\nshaft_conductivity_W_per_mK = 45.0\n", 1), "ffrb.toml")
+
+    def area(d_mm):
+        return np.pi / 4 * (d_mm * 1e-3) ** 2
+
+    turbine = 4e-3 * (2 / area(14) + 1 / area(12) + 1 / area(10) + 1 / area(9)) + 3.7e-3 / area(8.5)
+    compressor = 3.7e-3 / area(8.5) + 8e-3 / area(6) + 31e-3 / area(5)
+    got = [b.thermal.shaft_path_conductance for b in m.bearings]
+    assert got == pytest.approx([45.0 / turbine, 45.0 / compressor], rel=1e-12)
+    assert load_model("tc-ffrb").bearings[0].thermal.shaft_path_conductance is None  # default: journal at T_shaft
+
+
+@pytest.fixture(scope="module")
+def floating_journal():
+    g = tf.shaft_path_conductance(load_model("tc-ffrb").rotor.elements, SPEC.node, 45.0)
+    spec = with_thermal(shaft_conductivity=45.0, shaft_path_conductance=g)
+    b = FloatingRingBearing(spec)
+    return b, g, steady_state(b, LOAD, 120000 * RPM).outputs()
+
+
+def test_a_conducting_shaft_lets_the_journal_surface_float(floating_journal, hot_point):
+    """The journal surface as a node: what the film gives it, G_J (T_i − T_journal), the shaft conducts on,
+    G_S (T_journal − T_shaft); energy conserved to rounding; the film runs hotter than on a pinned journal,
+    and the inner clearance follows the journal's expansion."""
+    b, g_s, o = floating_journal
+    t_i, t_j, t_shaft = o["inner.temperature"], o["journal.temperature"], o["shaft.temperature"]
+    assert t_shaft == SPEC.thermal.shaft and t_shaft > t_j > t_i or t_shaft < t_j < t_i
+    q = o["inner.heat_to_shaft"]
+    assert q == pytest.approx(g_s * (t_j - t_shaft), rel=1e-9)
+    g_j = tf.film_to_journal(tf.pack_thermal(b.spec.thermal, SPEC.inner, SPEC.outer), SPEC.oil.rho15, t_i)
+    assert q == pytest.approx(g_j * (t_i - t_j), rel=1e-9)
+    assert o["inner.power_loss"] == pytest.approx(o["inner.heat_to_oil"] + q + o["ring.heat_conducted"], rel=1e-8)
+    out = o["inner.heat_to_oil"] + o["outer.heat_to_oil"] + q + o["outer.heat_to_housing"]
+    assert out == pytest.approx(o["power_loss"], rel=1e-8)
+    assert abs(q) < abs(hot_point["inner.heat_to_shaft"])
+    assert b.part_temperatures(t_i, o["outer.temperature"], 120000 * RPM)[0] == pytest.approx(t_j, rel=1e-12)
+    assert hot_point["journal.temperature"] == hot_point["shaft.temperature"]  # default: pinned
+
+
+def test_shaft_conduction_limits():
+    """k_shaft → ∞ is the pinned journal; k_shaft = 0 an adiabatic journal at the film's temperature."""
+    pinned = steady_state(FloatingRingBearing(SPEC), LOAD, 80000 * RPM).outputs()
+    stiff = steady_state(FloatingRingBearing(with_thermal(shaft_conductivity=1e12, shaft_path_conductance=1e12)),
+                         LOAD, 80000 * RPM).outputs()
+    assert stiff["inner.temperature"] == pytest.approx(pinned["inner.temperature"], abs=1e-6)
+    assert stiff["journal.temperature"] == pytest.approx(SPEC.thermal.shaft, abs=1e-6)
+    cut = steady_state(FloatingRingBearing(with_thermal(shaft_conductivity=0.0, shaft_path_conductance=0.0)),
+                       LOAD, 80000 * RPM).outputs()
+    assert cut["inner.heat_to_shaft"] == 0.0 and cut["journal.temperature"] == cut["inner.temperature"]
+
+
+def test_shaft_conductivity_needs_a_beam_rotor():
+    text = read_model_text("jeffcott-ffrb")[0].replace("[bearing.thermal]", "[bearing.thermal]\nshaft_conductivity_W_per_mK = 45.0", 1)
+    with pytest.raises(ModelFileError, match=r"thermal\.shaft_conductivity_W_per_mK needs a beam rotor"):
+        parse_model(text, "jf.toml")
+
+
 def test_inlet_mixing_balance():
     """Q_c T_in = Q_s T_s + (Q_c − Q_s) T_out with T the mean of inlet and exit; no carry-over: T_in = T_s."""
     t_in, t_out = tf.inlet_outlet(400.0, 360.0, 2e-7, 9e-7)
@@ -99,6 +161,7 @@ THERMAL = "[bearing.thermal]       # seed 003 Table 3, turbine side (films solve
     ("shaft_conductance_W_per_K = -1.0", r"thermal\.shaft_conductance_W_per_K = -1 is outside the allowed range >= 0"),
     ("film_nusselt = -7.54", r"thermal\.film_nusselt = -7\.54 is outside the allowed range >= 0"),
     ("ring_conductivity_W_per_mK = -50.0", r"thermal\.ring_conductivity_W_per_mK = -50 is outside"),
+    ("shaft_conductivity_W_per_mK = -45.0", r"thermal\.shaft_conductivity_W_per_mK = -45 is outside"),
     ("inner_film_C = { speed_rpm = [150000.0, 50000.0], C = [128.0, 114.0] }",
      r"thermal\.inner_film_C\.speed_rpm = \[150000\.0, 50000\.0\] must be strictly increasing"),
     ("inner_film_C = { speed_rpm = [50000.0, 150000.0], C = [114.0] }", r"thermal\.inner_film_C needs speed_rpm and C of the same length"),

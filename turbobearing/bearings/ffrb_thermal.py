@@ -4,7 +4,7 @@
 Nodes are the bulk temperatures of the inner film T_i and the outer film T_o and the ring T_r (at the
 geometric-mean radius of its wall); the supply oil T_s, the shaft T_J and the housing T_H are boundaries::
 
-    inner film:  P_i = C_i (T_i − T_s) + G_J (T_i − T_J) + G_ri (T_i − T_r)
+    inner film:  P_i = C_i (T_i − T_s) + G_JS (T_i − T_J) + G_ri (T_i − T_r)
     outer film:  P_o = C_o (T_o − T_s) + G_ro (T_o − T_r) + G_H (T_o − T_H)
     ring:        0   = G_ri (T_i − T_r) + G_ro (T_o − T_r)
 
@@ -18,6 +18,13 @@ geometric-mean radius of its wall); the supply oil T_s, the shaft T_J and the ho
 * G_ri, G_ro: film to ring surface (h A) in series with the radial conduction of the ring wall from that
   surface to the mean radius r_m = √(r_bore r_out): 2π k_ring L / ln(r_m / r_bore) (and likewise outside).
   The ring node then carries the heat from one film to the other: G_ring = G_ri G_ro / (G_ri + G_ro).
+* The journal surface is at the given shaft temperature (G_JS = G_J), unless the model file gives the
+  shaft's conductivity k_shaft: then the journal surface is a node, G_J in series with the shaft's axial
+  conduction G_S = 1 / Σ L_e / (k_shaft A_e) over the beam elements from the bearing to the nearer end of
+  the rotor (the wheel whose side sets the shaft temperature: the turbine wheel's hub, the compressor's
+  stub; ``shaft_path_conductance``). The given shaft temperature then holds at that end, and the journal
+  surface floats between it and the film, T_journal = (G_J T_i + G_S T_shaft) / (G_J + G_S); the
+  journal's expansion follows it.
 * A shaft or housing temperature the model file omits makes that part a lumped node whose only path is its
   film: in steady state it sits at the film temperature and carries no heat (G_J or G_H drops out).
 * A prescribed film temperature (seed 003 Table 3) replaces that film's equation; the other film still
@@ -52,12 +59,13 @@ from turbobearing.lubricant import oil_conductivity
  TH_FJ, TH_FRI, TH_FRO, TH_FH,  # Nu A / (2 c) of each film surface (times k_oil gives h A), m
  TH_WI, TH_WO,  # ring wall conductance from the bore / outer surface to the mean radius, W/K
  TH_G_SHAFT, TH_G_HOUSING,  # given film-to-journal / film-to-housing conductances (NaN: correlation)
+ TH_G_PATH,  # axial conduction of the shaft from the journal to where its temperature is given (NaN: none)
  TH_SHAFT, TH_HOUSING, TH_INNER, TH_OUTER,  # offsets of the temperature tables (each [n, speeds, values])
- N_TH_HEAD) = range(18)
+ N_TH_HEAD) = range(19)
 
 # --- results of ``heat_balance`` ------------------------------------------------------------------------
-(HB_TEQ_I, HB_TEQ_O, HB_T_RING, HB_T_SHAFT, HB_T_HOUSING,
- HB_CONV_I, HB_CONV_O, HB_TO_SHAFT, HB_THROUGH_RING, HB_TO_HOUSING, N_HB) = range(11)
+(HB_TEQ_I, HB_TEQ_O, HB_T_RING, HB_T_SHAFT, HB_T_JOURNAL, HB_T_HOUSING,
+ HB_CONV_I, HB_CONV_O, HB_TO_SHAFT, HB_THROUGH_RING, HB_TO_HOUSING, N_HB) = range(12)
 
 EPS_T = 1e-300
 
@@ -91,6 +99,8 @@ def pack_thermal(th: ThermalSpec, inner, outer) -> np.ndarray:
     head[TH_WO] = 2 * math.pi * th.ring_conductivity * outer.length / math.log(r_r / r_m)
     head[TH_G_SHAFT] = math.nan if th.shaft_conductance is None else th.shaft_conductance
     head[TH_G_HOUSING] = math.nan if th.housing_conductance is None else th.housing_conductance
+    g_path = th.shaft_path_conductance
+    head[TH_G_PATH] = math.nan if g_path is None or not math.isfinite(g_path) else g_path
     parts = [head]
     off = N_TH_HEAD
     for slot, t in ((TH_SHAFT, th.shaft), (TH_HOUSING, th.housing), (TH_INNER, th.inner_film), (TH_OUTER, th.outer_film)):
@@ -99,6 +109,19 @@ def pack_thermal(th: ThermalSpec, inner, outer) -> np.ndarray:
         off += tab.size
         parts.append(tab)
     return np.concatenate(parts)
+
+
+def shaft_path_conductance(elements, node: int, conductivity: float) -> float:
+    """Axial conduction (W/K) of a beam shaft from ``node`` (the bearing's) to the nearer end of the rotor:
+    1 / Σ L_e / (k A_e) over the elements in between (A_e of the hollow section); inf at an end node."""
+    lengths = np.array([e.length for e in elements])
+    areas = np.array([0.25 * math.pi * (e.outer_diameter ** 2 - e.inner_diameter ** 2) for e in elements])
+    z = np.concatenate([[0.0], np.cumsum(lengths)])
+    side = slice(0, node) if z[node] <= z[-1] - z[node] else slice(node, len(elements))
+    resistance = float(np.sum(lengths[side] / areas[side]))
+    if resistance == 0.0:
+        return math.inf
+    return conductivity / resistance
 
 
 @njit(cache=True)
@@ -127,24 +150,45 @@ def _series(a, b):
 
 
 @njit(cache=True)
+def film_to_journal(th, rho15, t_i):
+    """Conductance (W/K) from the inner film to the journal surface (h A, or the given one)."""
+    return th[TH_FJ] * oil_conductivity(rho15, t_i) if th[TH_G_SHAFT] != th[TH_G_SHAFT] else th[TH_G_SHAFT]
+
+
+@njit(cache=True)
 def conductances(th, rho15, t_i, t_o):
-    """(G_J, G_ri, G_ro, G_H) in W/K at the film temperatures (K); see the module docstring."""
-    k_i = oil_conductivity(rho15, t_i)
+    """(G_JS, G_ri, G_ro, G_H) in W/K at the film temperatures (K), G_JS film to shaft (journal surface and
+    the shaft's axial conduction in series); see the module docstring."""
     k_o = oil_conductivity(rho15, t_o)
-    g_j = th[TH_FJ] * k_i if th[TH_G_SHAFT] != th[TH_G_SHAFT] else th[TH_G_SHAFT]
+    g_j = film_to_journal(th, rho15, t_i)
+    if th[TH_G_PATH] == th[TH_G_PATH]:
+        g_j = _series(g_j, th[TH_G_PATH])
     g_h = th[TH_FH] * k_o if th[TH_G_HOUSING] != th[TH_G_HOUSING] else th[TH_G_HOUSING]
-    return g_j, _series(th[TH_FRI] * k_i, th[TH_WI]), _series(th[TH_FRO] * k_o, th[TH_WO]), g_h
+    g_ri = _series(th[TH_FRI] * oil_conductivity(rho15, t_i), th[TH_WI])
+    return g_j, g_ri, _series(th[TH_FRO] * k_o, th[TH_WO]), g_h
+
+
+@njit(cache=True)
+def journal_temperature(th, rho15, t_i, t_shaft):
+    """Journal surface temperature (K) between the film at t_i and the shaft at t_shaft (its given end)."""
+    g_path = th[TH_G_PATH]
+    if g_path != g_path:
+        return t_shaft
+    g_j = film_to_journal(th, rho15, t_i)
+    return (g_j * t_i + g_path * t_shaft) / (g_j + g_path) if g_j + g_path > 0.0 else t_shaft
 
 
 @njit(cache=True)
 def part_temperatures(th, rho15, speed, t_i, t_o):
-    """(shaft, ring, housing) temperatures (K) with the films at t_i, t_o: the given boundary temperatures,
-    the adjacent film's for an omitted (lumped, adiabatic) part, the ring node between the films."""
+    """(journal surface, ring, housing) temperatures (K) with the films at t_i, t_o: the journal between the
+    film and the given shaft temperature, the given housing, the adjacent film's for an omitted (lumped,
+    adiabatic) part, the ring node between the films."""
     t_j = given_temperature(th, TH_SHAFT, speed)
     t_h = given_temperature(th, TH_HOUSING, speed)
     _, g_ri, g_ro, _ = conductances(th, rho15, t_i, t_o)
     t_r = (g_ri * t_i + g_ro * t_o) / (g_ri + g_ro) if g_ri + g_ro > 0.0 else 0.5 * (t_i + t_o)
-    return (t_i if t_j != t_j else t_j), t_r, (t_o if t_h != t_h else t_h)
+    t_js = t_i if t_j != t_j else journal_temperature(th, rho15, t_i, t_j)
+    return t_js, t_r, (t_o if t_h != t_h else t_h)
 
 
 @njit(cache=True)
@@ -188,6 +232,7 @@ def heat_balance(th, rho15, speed, t_s, rcq_i, rcq_o, p_i, p_o, t_i, t_o, res):
     res[HB_TEQ_O] = te_o
     res[HB_T_RING] = (g_ri * t_i + g_ro * t_o) / (g_ri + g_ro) if g_ri + g_ro > 0.0 else 0.5 * (t_i + t_o)
     res[HB_T_SHAFT] = t_j
+    res[HB_T_JOURNAL] = journal_temperature(th, rho15, t_i, t_j)  # a lumped shaft: t_j = t_i
     res[HB_T_HOUSING] = t_h
     res[HB_CONV_I] = rcq_i * (t_i - t_s)
     res[HB_CONV_O] = rcq_o * (t_o - t_s)

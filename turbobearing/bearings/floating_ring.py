@@ -68,7 +68,7 @@ _DIAG = (
     ("inner.cavitated_fraction", "-"), ("outer.cavitated_fraction", "-"),
     ("inner.contact", "-"), ("outer.contact", "-"), ("feed_starved", "-"),
     # heat paths (ffrb_thermal): part temperatures, heat flows out of the films, inlet mixing
-    ("ring.temperature", "K"), ("shaft.temperature", "K"), ("housing.temperature", "K"),
+    ("ring.temperature", "K"), ("shaft.temperature", "K"), ("journal.temperature", "K"), ("housing.temperature", "K"),
     ("inner.heat_to_oil", "W"), ("outer.heat_to_oil", "W"), ("inner.heat_to_shaft", "W"),
     ("outer.heat_to_housing", "W"), ("ring.heat_conducted", "W"),
     ("inner.inlet_temperature", "K"), ("inner.outlet_temperature", "K"),
@@ -80,7 +80,7 @@ DIAG_UNITS = tuple(u for _, u in _DIAG)
 D = {name: N_FORCE + i for i, name in enumerate(DIAG_NAMES)}
 (D_WR, D_RATIO, D_RX, D_RY, D_EPS_I, D_EPS_O, D_HMIN_I, D_HMIN_O, D_HS_I, D_HS_O, D_PMAX_I, D_PMAX_O,
  D_T_I, D_T_O, D_MU_I, D_MU_O, D_P_I, D_P_O, D_P, D_Q_I, D_Q_O, D_Q, D_C_I, D_C_O, D_PFEED, D_CAV_I,
- D_CAV_O, D_CONT_I, D_CONT_O, D_STARVED, D_T_RING, D_T_SHAFT, D_T_HOUSING, D_HEAT_OIL_I, D_HEAT_OIL_O,
+ D_CAV_O, D_CONT_I, D_CONT_O, D_STARVED, D_T_RING, D_T_SHAFT, D_T_JOURNAL, D_T_HOUSING, D_HEAT_OIL_I, D_HEAT_OIL_O,
  D_HEAT_SHAFT, D_HEAT_HOUSING, D_HEAT_RING, D_TIN_I, D_TOUT_I, D_TIN_O, D_TOUT_O,
  D_OIL_RANGE) = [D[n] for n in DIAG_NAMES]
 N_OUT = N_FORCE + len(DIAG_NAMES)
@@ -248,6 +248,7 @@ def floating_ring_kernel(p, ws, state, kin, dstate, out):
     out[D_STARVED] = starved
     out[D_T_RING] = hb[th_.HB_T_RING]
     out[D_T_SHAFT] = hb[th_.HB_T_SHAFT]
+    out[D_T_JOURNAL] = hb[th_.HB_T_JOURNAL]
     out[D_T_HOUSING] = hb[th_.HB_T_HOUSING]
     out[D_HEAT_OIL_I] = hb[th_.HB_CONV_I]
     out[D_HEAT_OIL_O] = hb[th_.HB_CONV_O]

@@ -140,7 +140,11 @@ class ThermalSpec:
     coefficient h = Nu k / (2 c), 7.54 for laminar flow between isothermal parallel plates (Shah & London
     1978); ``ring_conductivity`` (W/(m K)) the ring's radial conduction (leaded tin bronze ~50);
     ``shaft_conductance`` / ``housing_conductance`` (W/K), when given, replace the film-to-journal /
-    film-to-housing conductance h A of the correlation. ``time_constant`` is the lag of the film
+    film-to-housing conductance h A of the correlation. ``shaft_conductivity`` (W/(m K)), when given, makes
+    the journal surface a node between the film and the shaft: ``shaft_path_conductance`` (W/K) is the
+    shaft's axial conduction from the journal to where ``shaft`` holds (the loader derives it from a beam
+    rotor's elements); None: the journal is at the shaft temperature.
+    ``time_constant`` is the lag of the film
     temperatures in time simulation (heat capacity of the ring and nearby solids over their conductance:
     tenths of a second for a 6 g ring and a few W/K).
     """
@@ -157,6 +161,8 @@ class ThermalSpec:
     ring_conductivity: float = 50.0  # W/(m K)
     shaft_conductance: float | None = None  # W/K
     housing_conductance: float | None = None  # W/K
+    shaft_conductivity: float | None = None  # W/(m K)
+    shaft_path_conductance: float | None = None  # W/K
     time_constant: float = 0.2  # s
 
     def check(self, where: str) -> None:
@@ -170,8 +176,11 @@ class ThermalSpec:
                 check_range(key, t - ZERO_CELSIUS, lo, hi, unit=" °C")
         check_range(f"{where} thermal.film_nusselt", self.film_nusselt, 0.0)
         check_range(f"{where} thermal.ring_conductivity_W_per_mK", self.ring_conductivity, 0.0, unit=" W/(m K)")
+        if self.shaft_conductivity is not None:
+            check_range(f"{where} thermal.shaft_conductivity_W_per_mK", self.shaft_conductivity, 0.0, unit=" W/(m K)")
         for name, g in (("shaft_conductance_W_per_K", self.shaft_conductance),
-                        ("housing_conductance_W_per_K", self.housing_conductance)):
+                        ("housing_conductance_W_per_K", self.housing_conductance),
+                        ("shaft_path_conductance", self.shaft_path_conductance)):
             if g is not None:
                 check_range(f"{where} thermal.{name}", g, 0.0, unit=" W/K")
         check_range(f"{where} thermal.time_constant", self.time_constant, 0.0, lo_inclusive=False, unit=" s")

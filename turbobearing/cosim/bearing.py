@@ -72,6 +72,13 @@ _DIAG_DESC = {
     "contact": "1 while the surfaces are in asperity contact, else 0",
     "feed_starved": "1 while the supply cannot feed the films' side flow, else 0",
 }
+# floating-ring part temperatures of the heat-path network (bearings/ffrb_thermal.py), by full name
+_PART_DESC = {
+    "ring.temperature": "floating ring: temperature at the mean radius of its wall",
+    "shaft.temperature": "shaft: given boundary temperature (the inner film's if the model file omits it)",
+    "journal.temperature": "journal surface under the inner film (the shaft's unless its axial conduction is modelled)",
+    "housing.temperature": "housing: given boundary temperature (the outer film's if the model file omits it)",
+}
 _OWNER = {"inner": "inner film (journal-ring)", "outer": "outer film (ring-housing)", "ring": "floating ring",
           "damper": "squeeze film damper"}
 
@@ -81,6 +88,8 @@ def output_description(name: str) -> str:
     minimum film thickness")."""
     if name in _FORCE_DESC:
         return _FORCE_DESC[name]
+    if name in _PART_DESC:
+        return _PART_DESC[name]
     owner, _, what = name.rpartition(".")
     text = _DIAG_DESC.get(what, what.replace("_", " "))
     if not owner:

@@ -126,6 +126,7 @@ _DESCRIPTIONS = {
     "expansion_ring_per_K": "expansion coefficient of the ring", "expansion_housing_per_K": "expansion coefficient of the housing",
     "film_nusselt": "Nusselt number of the film-to-wall heat transfer (hydraulic diameter 2c)",
     "ring_conductivity_W_per_mK": "thermal conductivity of the ring",
+    "shaft_conductivity_W_per_mK": "thermal conductivity of the shaft (its axial conduction from the journal)",
     "shaft_conductance_W_per_K": "film-to-journal conductance (replaces the correlation)",
     "housing_conductance_W_per_K": "film-to-housing conductance (replaces the correlation)",
     "time_constant_s": "lag of the film temperatures",

@@ -6,11 +6,13 @@ The format is documented in docs/model-files.md; every key is read here and nowh
 from __future__ import annotations
 
 import tomllib
+from dataclasses import replace
 from importlib import resources
 from pathlib import Path
 
 import numpy as np
 
+from turbobearing.bearings.ffrb_thermal import shaft_path_conductance
 from turbobearing.bearings.specs import (
     BallSFDSpec,
     CAVITATION_MODELS,
@@ -42,7 +44,7 @@ from turbobearing.rotor.components import (
     Spring,
 )
 from turbobearing.speed_profile import SpeedProfile
-from turbobearing.speed_table import SpeedTable
+from turbobearing.speed_table import SpeedTable as SplineTable  # cubic (thrust); SpeedTable: linear (temperatures)
 from turbobearing.units import DEG, G_MM, G_MM2, GPA, MM, MPA, RPM, UM, celsius_to_kelvin
 
 BUILTIN_PACKAGE = "turbobearing.model.builtin"
@@ -99,7 +101,7 @@ def _parse(top: Table, text: str, origin: str) -> SystemModel:
     rotor_t.finish()
     n_nodes = rotor.n_nodes
 
-    bearings = tuple(_bearing(t, n_nodes) for t in top.tables("bearing"))
+    bearings = tuple(_with_shaft_path(_bearing(t, n_nodes), rotor) for t in top.tables("bearing"))
     names = [b.name for b in bearings]
     for b in bearings:
         if names.count(b.name) > 1:
@@ -252,6 +254,19 @@ def _bearing(t: Table, n_nodes: int):
     return b
 
 
+def _with_shaft_path(b, rotor):
+    """A floating-ring bearing with ``shaft_conductivity_W_per_mK`` on a beam rotor gets the shaft's axial
+    conduction from its journal to the nearer rotor end (ffrb_thermal: the journal surface floats between
+    film and shaft temperature)."""
+    if not isinstance(b, FloatingRingSpec) or b.thermal.shaft_conductivity is None:
+        return b
+    if not isinstance(rotor, BeamRotorSpec):
+        raise ParameterError(f"bearing {b.name!r} thermal.shaft_conductivity_W_per_mK needs a beam rotor "
+                             "([rotor] kind = \"beam\"): the shaft's conduction comes from its elements")
+    g = shaft_path_conductance(rotor.elements, b.node, b.thermal.shaft_conductivity)
+    return replace(b, thermal=replace(b.thermal, shaft_path_conductance=g))
+
+
 def _oil(t: Table) -> Oil:
     if t.has("oil") and isinstance(t.data["oil"], dict):
         o = t.table("oil")
@@ -348,6 +363,7 @@ def _floating_ring(t: Table, name: str, node: int) -> FloatingRingSpec:
             ring_conductivity=th.nonnegative("ring_conductivity_W_per_mK", d.ring_conductivity),
             shaft_conductance=th.nonnegative("shaft_conductance_W_per_K", None),
             housing_conductance=th.nonnegative("housing_conductance_W_per_K", None),
+            shaft_conductivity=th.nonnegative("shaft_conductivity_W_per_mK", None),
             time_constant=th.positive("time_constant_s", d.time_constant),
         )
         th.finish()
@@ -468,7 +484,7 @@ def _thrust(t: Table) -> ThrustSpec:
     if len(speeds) < 2 or any(b <= a for a, b in zip(speeds, speeds[1:])):
         raise t.error("speed_rpm", f"= {speeds} must hold at least two strictly increasing speeds")
     spec = ThrustSpec(
-        table=SpeedTable(tuple(float(s) * RPM for s in speeds), tuple(float(f) for f in forces), "thrust"),
+        table=SplineTable(tuple(float(s) * RPM for s in speeds), tuple(float(f) for f in forces), "thrust"),
         contact_radius=t.positive("contact_radius_mm", 20.0) * MM,
         contact_modulus=t.positive("E_GPa", 208.0) * GPA,
         contact_poisson=t.number("nu", 0.3, lo=0.0, hi=0.5, hi_inclusive=False),
