@@ -54,3 +54,42 @@ def test_the_supply_keeps_a_fed_land_full():
         f[p_s] = (math.hypot(out[o.FX], out[o.FY]), math.hypot(short[o.FX], short[o.FY]))
     for k in (0, 1):
         assert 1.6 < f[PS][k] / f[0.0][k] < 2.1
+
+
+def test_the_reynolds_film_shears_its_lands_not_the_deep_supply_groove(films):
+    """Nearly concentric, full film: the grooved direct Reynolds film's friction torque is Petroff's of the two
+    lands, 2π μ Ω R³ (L − w) / c, on the 121×81 grid and on seed 003's 121×21 (3 nodes in the groove, the
+    rows weighted by the part of their cell outside it); and at the operating eccentricity the fed short
+    lands' friction power within 3 % of the Reynolds film's (before: L / (L − w) = 1.22 times)."""
+    petroff = 2 * math.pi * MU * OMEGA * (0.5 * D) ** 3 * (L - W) / C
+    geo = fg.FilmGeometry(D=D, L=L, c=C, circumferential_grooves=(fg.CircumferentialGroove(0.0, W),))
+    coarse = pack_reynolds_flat(geo, fg.Grid(121, 21), tol=1e-10)
+    for prm, ws in (films["reynolds"][1:], coarse):
+        out = np.zeros(o.N_OUT)
+        grooved_film(DIRECT, W / L, 1e-4 * C, 0.0, 0.0, 0.0, OMEGA, 0.0, D, L, C, MU, PS, prm, ws, out)
+        assert out[o.T_OUTER] == pytest.approx(petroff, rel=2e-3)  # drags the housing along
+    power = {}
+    for name in ("reynolds", "short"):
+        model, prm, ws = films[name]
+        out = np.zeros(o.N_OUT)
+        grooved_film(model, W / L, 0.23 * C, 0.0, 0.0, 0.0, OMEGA, 0.0, D, L, C, MU, PS, prm, ws, out)
+        power[name] = out[o.POWER]
+    assert power["short"] == pytest.approx(power["reynolds"], rel=0.03)
+
+
+def test_whole_bearing_outer_film_fast_against_reynolds():
+    """tc-ffrb turbine bearing at 50 krpm: the short grooved lands against the direct Reynolds outer film
+    (121×81) in the whole bearing: outer ε, ring speed ratio and power loss within 5 % (they were 14 %, 18 %
+    and 4 % apart while the Reynolds film sheared the groove as clearance-thick)."""
+    import dataclasses
+
+    from turbobearing.bearings.floating_ring import FloatingRingBearing, steady_state
+    from turbobearing.model.loader import load_model
+    from turbobearing.units import RPM
+
+    spec = load_model("tc-ffrb").bearings[0]
+    rey = dataclasses.replace(spec, outer=dataclasses.replace(spec.outer, model="reynolds", grid=(121, 81)))
+    got = {name: steady_state(FloatingRingBearing(s), (0.0, -2.085), 50000 * RPM).outputs()
+           for name, s in (("short", spec), ("reynolds", rey))}
+    for key in ("outer.eps", "ring.speed_ratio", "power_loss"):
+        assert got["short"][key] == pytest.approx(got["reynolds"][key], rel=0.05), key

@@ -325,7 +325,7 @@ def _solve(key, tol, prm, ws, out):
         for i in range(H.shape[1]):
             G[0, i] = G[1, i] if mask[1, i] != 2 else 1.0
             G[n_z - 1, i] = G[n_z - 2, i] if mask[n_z - 2, i] != 2 else 1.0
-    integrate(P, G, H, mask, AE, AN, CE, TA, TB, cos_t, sin_t, zeta, R, L, c, mu, p_cav, w_in, w_out,
+    integrate(P, G, H, mask, AE, AN, CE, TA, TB, cos_t, sin_t, zeta, cg, R, L, c, mu, p_cav, w_in, w_out,
               fp[F_H_FLOOR], fp[F_FULL_SHEAR] > 0.0, fp[F_CONTACT + C_SIGMA], fp[F_CONTACT + C_KE],
               fp[F_CONTACT + C_MU], out)
     # what the partly covered hole nodes inject (the fully covered ones are counted by integrate)

@@ -8,7 +8,11 @@ Couette-Poiseuille profile,
     outer wall:  tau = g mu (U_in - U_out) / h - (h/2) dp/dx,
 
 times R integrated over the film, g the fill ratio (cavitated zones carry only their oil streamers;
-``full_film_shear`` treats the clearance as filled, the convention of Raimondi & Boyd).  Flows are
+``full_film_shear`` treats the clearance as filled, the convention of Raimondi & Boyd). A circumferential
+supply groove is deep (a supply groove is cut tenths of a millimetre to millimetres deep, its depth is not
+a model-file key; shear ~ c / depth of the land's): its Couette shear is left out, each row's shear weighted
+by the part of its axial cell outside the grooves, so the grid need not resolve the groove's edges and the
+film's friction is that of its lands (``film.lands``, which leaves the groove out likewise).  Flows are
 the discrete face fluxes of the finite-volume scheme, so they balance exactly with the solution:
 side leakage out of the film ends (face flux plus the balance of the end half cells), supply inflow
 out of the supply nodes.  The film volume of free and end cells therefore changes exactly by
@@ -22,6 +26,7 @@ from numba import njit
 
 from turbobearing.film import outputs as o
 from turbobearing.film.contact import LAMBDA_CONTACT, asperity_pressure, asperity_torque
+from turbobearing.film.geometry import CG_W, CG_Z
 from turbobearing.film.kinematics import TWO_PI, wrap_angle
 from turbobearing.film.thickness import END, FREE, SUPPLY
 
@@ -60,10 +65,23 @@ def _row_free(p, m):
 
 
 @njit(cache=True)
-def integrate(P, G, H, mask, AE, AN, CE, TA, TB, cos_t, sin_t, zeta, R, L, c, mu, p_cav, w_in, w_out,
+def land_fraction(cg, lo, hi):
+    """Part of the axial span [lo, hi] (fractions of L from the mid-plane) outside the circumferential
+    grooves of the packed table ``cg``."""
+    covered = 0.0
+    for k in range(cg.shape[0]):
+        ov = min(hi, cg[k, CG_Z] + 0.5 * cg[k, CG_W]) - max(lo, cg[k, CG_Z] - 0.5 * cg[k, CG_W])
+        if ov > 0.0:
+            covered += ov
+    return max(0.0, 1.0 - covered / (hi - lo))
+
+
+@njit(cache=True)
+def integrate(P, G, H, mask, AE, AN, CE, TA, TB, cos_t, sin_t, zeta, cg, R, L, c, mu, p_cav, w_in, w_out,
               h_floor, full_film_shear, c_sigma, c_ke, c_mu, out):
     """Write FX, FY, MX, MY, T_INNER, T_OUTER, Q_SIDE, Q_IN, P_MAX(+location), H_MIN(+location),
-    CAV_FRAC, CONTACT, F_CONTACT into ``out``; P is (p - p_cav) / (mu (R/c)^2)."""
+    CAV_FRAC, CONTACT, F_CONTACT into ``out``; P is (p - p_cav) / (mu (R/c)^2); ``cg`` the packed
+    circumferential grooves (no Couette shear in them)."""
     n_z, n = P.shape
     dphi = TWO_PI / n
     psc = mu * (R / c) ** 2
@@ -87,6 +105,9 @@ def integrate(P, G, H, mask, AE, AN, CE, TA, TB, cos_t, sin_t, zeta, R, L, c, mu
         fy -= sy * da
         mx += z * sy * da
         my -= z * sx * da
+        if cg.shape[0] > 0:  # the row's axial cell, clipped to the film
+            half = 0.5 if long_b else 0.25 * dz
+            sg *= land_fraction(cg, max(0.5 * zeta[j] - half, -0.5), min(0.5 * zeta[j] + half, 0.5))
         shear += sg * da
         press += psc * c * sp * 0.5 * wz
         nf, nc = _row_free(P[j], mask[j])

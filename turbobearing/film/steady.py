@@ -75,7 +75,7 @@ def plain_journal(ld, eps, cavitation="reynolds", grid=None, tol=1e-7):
     t_journal = -out[o.T_INNER]
     fill = np.zeros(o.N_OUT)
     fp = prm[0]
-    integrate(P, G, ws[W_H], mask, AE, ws[W_AN], CE, ws[W_TA], ws[W_TB], prm[1], prm[2], prm[3], r, L, _C, _MU, fp[F_P_CAV], _W, 0.0,
+    integrate(P, G, ws[W_H], mask, AE, ws[W_AN], CE, ws[W_TA], ws[W_TB], prm[1], prm[2], prm[3], prm[5], r, L, _C, _MU, fp[F_P_CAV], _W, 0.0,
               fp[F_H_FLOOR], False, fp[F_CONTACT + C_SIGMA], fp[F_CONTACT + C_KE], fp[F_CONTACT + C_MU], fill)
     return {
         "sommerfeld": (r / _C) ** 2 * _MU * n_rps / p_unit,
