@@ -143,10 +143,9 @@ class ThermalSpec:
     film-to-housing conductance h A of the correlation. ``shaft_conductivity`` (W/(m K)), when given, makes
     the journal surface a node between the film and the shaft: ``shaft_path_conductance`` (W/K) is the
     shaft's axial conduction from the journal to where ``shaft`` holds (the loader derives it from a beam
-    rotor's elements); None: the journal is at the shaft temperature.
-    ``time_constant`` is the lag of the film
-    temperatures in time simulation (heat capacity of the ring and nearby solids over their conductance:
-    tenths of a second for a 6 g ring and a few W/K).
+    rotor's elements); None: the journal is at the shaft temperature. ``time_constant`` is the lag of the
+    film temperatures in time simulation (heat capacity of the ring and nearby solids over their
+    conductance: tenths of a second for a 6 g ring and a few W/K).
     """
 
     shaft: Temperature = None
