@@ -66,6 +66,24 @@ def test_bearing_temperatures_against_seed_003_table_3():
         assert t[rpm]["heat_to_housing_W"] < 0 and t[rpm]["temperature_outer_C"] > 90.0 + 5.0
 
 
+def test_a_floating_journal_brings_the_50_krpm_inner_films_to_table_3():
+    """With the shaft's axial conduction (shaft_conductivity_W_per_mK = 45) the journal surface no longer pins
+    the inner film at the shaft temperature: at 50 krpm both inner films move towards seed 003 Table 3
+    (114 / 105 °C; pinned 133 / 94 °C), the turbine one now below its 145 °C shaft, the compressor one above
+    its 90 °C shaft, each journal between its film and its shaft (docs/floating-ring.md has 150 krpm too)."""
+    from turbobearing.cli.bearing import operating_points
+    from turbobearing.model.loader import parse_model, read_model_text
+
+    text = read_model_text("tc-ffrb")[0].replace("[bearing.thermal]", "[bearing.thermal]\nshaft_conductivity_W_per_mK = 45.0")
+    floating = operating_points(parse_model(text, "tc-ffrb-journal.toml"), 50000)
+    pinned = operating_points(load_model("tc-ffrb"), 50000)
+    for name, seed in (("turbine", 114.0), ("compressor", 105.0)):
+        f, p = floating[name], pinned[name]
+        assert abs(f["temperature_inner_C"] - seed) < 0.5 * abs(p["temperature_inner_C"] - seed), name
+        lo, hi = sorted((f["temperature_inner_C"], f["temperature_shaft_C"]))
+        assert lo < f["temperature_journal_C"] < hi and p["temperature_journal_C"] == p["temperature_shaft_C"]
+
+
 def test_bearing_command_ball_bearings():
     # tc-ball at 30 krpm: the thrust (200 N) on the turbine-side bearing, the compressor side nearly
     # unloaded by it; the balls' Hertz pressures, EHL films and slide-to-roll ratios; cartridges seated

@@ -101,7 +101,7 @@ def test_a_conducting_shaft_lets_the_journal_surface_float(floating_journal, hot
     G_S (T_journal − T_shaft); energy conserved to rounding; the film runs hotter than on a pinned journal,
     and the inner clearance follows the journal's expansion."""
     b, g_s, o = floating_journal
-    t_i, t_j, t_shaft = o["inner.temperature"], o["journal.temperature"], o["shaft.temperature"]
+    t_i, t_j, t_shaft = o["inner.temperature"], o["shaft.journal_temperature"], o["shaft.temperature"]
     assert t_shaft == SPEC.thermal.shaft and t_shaft > t_j > t_i or t_shaft < t_j < t_i
     q = o["inner.heat_to_shaft"]
     assert q == pytest.approx(g_s * (t_j - t_shaft), rel=1e-9)
@@ -112,7 +112,7 @@ def test_a_conducting_shaft_lets_the_journal_surface_float(floating_journal, hot
     assert out == pytest.approx(o["power_loss"], rel=1e-8)
     assert abs(q) < abs(hot_point["inner.heat_to_shaft"])
     assert b.part_temperatures(t_i, o["outer.temperature"], 120000 * RPM)[0] == pytest.approx(t_j, rel=1e-12)
-    assert hot_point["journal.temperature"] == hot_point["shaft.temperature"]  # default: pinned
+    assert hot_point["shaft.journal_temperature"] == hot_point["shaft.temperature"]  # default: pinned
 
 
 def test_shaft_conduction_limits():
@@ -121,10 +121,10 @@ def test_shaft_conduction_limits():
     stiff = steady_state(FloatingRingBearing(with_thermal(shaft_conductivity=1e12, shaft_path_conductance=1e12)),
                          LOAD, 80000 * RPM).outputs()
     assert stiff["inner.temperature"] == pytest.approx(pinned["inner.temperature"], abs=1e-6)
-    assert stiff["journal.temperature"] == pytest.approx(SPEC.thermal.shaft, abs=1e-6)
+    assert stiff["shaft.journal_temperature"] == pytest.approx(SPEC.thermal.shaft, abs=1e-6)
     cut = steady_state(FloatingRingBearing(with_thermal(shaft_conductivity=0.0, shaft_path_conductance=0.0)),
                        LOAD, 80000 * RPM).outputs()
-    assert cut["inner.heat_to_shaft"] == 0.0 and cut["journal.temperature"] == cut["inner.temperature"]
+    assert cut["inner.heat_to_shaft"] == 0.0 and cut["shaft.journal_temperature"] == cut["inner.temperature"]
 
 
 def test_shaft_conductivity_needs_a_beam_rotor():

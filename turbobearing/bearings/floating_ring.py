@@ -68,7 +68,7 @@ _DIAG = (
     ("inner.cavitated_fraction", "-"), ("outer.cavitated_fraction", "-"),
     ("inner.contact", "-"), ("outer.contact", "-"), ("feed_starved", "-"),
     # heat paths (ffrb_thermal): part temperatures, heat flows out of the films, inlet mixing
-    ("ring.temperature", "K"), ("shaft.temperature", "K"), ("journal.temperature", "K"), ("housing.temperature", "K"),
+    ("ring.temperature", "K"), ("shaft.temperature", "K"), ("shaft.journal_temperature", "K"), ("housing.temperature", "K"),
     ("inner.heat_to_oil", "W"), ("outer.heat_to_oil", "W"), ("inner.heat_to_shaft", "W"),
     ("outer.heat_to_housing", "W"), ("ring.heat_conducted", "W"),
     ("inner.inlet_temperature", "K"), ("inner.outlet_temperature", "K"),

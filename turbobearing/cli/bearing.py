@@ -23,7 +23,7 @@ FIELDS = (  # (key in the JSON, bearing output, factor, unit)
     ("temperature_outer_C", "outer.temperature", None, "°C"),
     ("temperature_ring_C", "ring.temperature", None, "°C"),
     ("temperature_shaft_C", "shaft.temperature", None, "°C"),
-    ("temperature_journal_C", "journal.temperature", None, "°C"),
+    ("temperature_journal_C", "shaft.journal_temperature", None, "°C"),
     ("temperature_housing_C", "housing.temperature", None, "°C"),
     ("inlet_temperature_inner_C", "inner.inlet_temperature", None, "°C"),
     ("outlet_temperature_inner_C", "inner.outlet_temperature", None, "°C"),

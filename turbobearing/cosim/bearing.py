@@ -76,7 +76,7 @@ _DIAG_DESC = {
 _PART_DESC = {
     "ring.temperature": "floating ring: temperature at the mean radius of its wall",
     "shaft.temperature": "shaft: given boundary temperature (the inner film's if the model file omits it)",
-    "journal.temperature": "journal surface under the inner film (the shaft's unless its axial conduction is modelled)",
+    "shaft.journal_temperature": "shaft: journal surface under the inner film (the given shaft temperature unless the shaft's axial conduction is modelled)",
     "housing.temperature": "housing: given boundary temperature (the outer film's if the model file omits it)",
 }
 _OWNER = {"inner": "inner film (journal-ring)", "outer": "outer film (ring-housing)", "ring": "floating ring",
