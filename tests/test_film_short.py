@@ -9,7 +9,7 @@ from scipy.integrate import quad
 from turbobearing.errors import ParameterError
 from turbobearing.film import outputs as o
 from turbobearing.film.call import call_film
-from turbobearing.film.contact import f52, f52_exact, pack_contact
+from turbobearing.film.contact import f52, f52_closed_form, f52_exact, pack_contact
 from turbobearing.film.short import pack_short, short_film
 
 D, L, C, MU = 0.02, 0.005, 20e-6, 0.01
@@ -165,6 +165,14 @@ def test_eccentricity_beyond_clearance_gives_contact_not_failure():
 @pytest.mark.parametrize("lam", [-5.0, -1.0, 0.0, 0.5, 1.0, 2.0, 3.0, 4.5, 5.9])
 def test_greenwood_tripp_integral_table(lam):
     assert f52(lam) == pytest.approx(f52_exact(lam), rel=2e-3 if lam < -4 else 1e-4)
+
+
+def test_greenwood_tripp_closed_form_equals_quadrature():
+    """The table's source, Gamma(7/2)/sqrt(2 pi) exp(-l^2/4) D_{-7/2}(l), against direct quadrature of the
+    Gaussian integral over the tabulated range and beyond its ends."""
+    lam = np.linspace(-6.0, 8.0, 57)
+    exact = np.array([f52_exact(v) for v in lam])
+    assert np.max(np.abs(f52_closed_form(lam) / exact - 1.0)) < 1e-8
 
 
 def test_bad_parameters_are_named():
