@@ -45,7 +45,7 @@ Layout (format "turbobearing-results", version 1)::
 
 Every channel dataset has a ``unit`` attribute holding its SI unit as a string ("m", "m/s", "rad",
 "rad/s", "N", "N*m", "W", "K", "Pa", "Pa*s", "m^3/s", "-"). Channels under ``rotor/`` and angles are
-float64, the rest float32 (7 digits: 1e-12 m on a 10 µm orbit). Datasets are chunked (1024 samples),
+float64, the rest float32 (7 digits: 1e-12 m on a 10 µm orbit). Datasets are chunked (4096 samples),
 gzip-compressed (level 4, shuffle) and resizable; a file may hold any subset of the channels above and
 others besides. The file is written in HDF5 SWMR mode (HDF5 >= 1.10): after each append every dataset
 has the appended samples on disk, channels before time, so a reader takes the shortest dataset's length
@@ -92,9 +92,11 @@ STATS = "stats"  # group whose attributes are the integrator statistics, written
 RESERVED = {TIME, MODEL_SOURCE, RUN, STATS}
 
 # Samples per chunk. Each append rewrites at most one partly filled chunk per channel, and a rewritten
-# compressed chunk gets new file space: small chunks keep that waste (and the time it costs) small for
-# the ~0.1 s blocks the simulation appends, large enough that reading stays fast.
-CHUNK_SAMPLES = 1024
+# compressed chunk gets new file space: small chunks keep that waste small when appends are small, large
+# chunks compress faster. The simulation appends blocks of up to 16384 samples (system/run.BlockSink);
+# writing tc-ffrb's 200 001 x 178 samples so took 1.96 s CPU with 4096-sample chunks against 3.12 s with
+# 1024 (gzip 4, file 50 against 56 MB; 8192: 1.86 s, 16384: 1.99 s).
+CHUNK_SAMPLES = 4096
 
 # Group prefixes whose channels are stored as float64: shaft angle grows to 1e5 rad in a run-up, where
 # float32 would lose the phase (and with it every order analysis); speeds are kept with it.

@@ -43,12 +43,14 @@ class Progress:
 
 class BlockSink:
     """Collects the simulation's record blocks (one per 20 ms chunk) and appends them to the results file
-    in large blocks: HDF5 pays per dataset write, and 250 appends of ~800 samples to ~100 channels cost
-    3.6 times as much as 10 appends of the same samples (measured with results.py's writer, gzip, 1024-sample
-    chunks). A block goes out when it holds ``samples`` records or ``seconds`` of wall time have passed, so
-    a reader of the running file (SWMR) lags by at most about that."""
+    in large blocks: HDF5 pays per dataset write. Writing tc-ffrb's 5 s run-up (200 001 samples of 178
+    channels, gzip, 4096-sample chunks) took 1.96 s CPU in blocks of 16384 samples and 5.96 s in blocks of
+    2560, which a 1 s flush interval gave on the loaded machine (78 appends, 15 % of the run's wall time).
+    A block goes out when it holds ``samples`` records or ``seconds`` of wall time have passed, so a reader
+    of the running file (SWMR) lags by at most about that, and the fixed cost of an append (~0.1 s on
+    178 channels) stays a few per cent of the wall time of slow runs."""
 
-    def __init__(self, writer, samples=16384, seconds=1.0):
+    def __init__(self, writer, samples=16384, seconds=5.0):
         self.writer = writer
         self.samples = samples
         self.seconds = seconds
