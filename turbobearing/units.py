@@ -9,6 +9,7 @@ MM = 1e-3  # mm -> m
 UM = 1e-6  # µm -> m
 GPA = 1e9  # GPa -> Pa
 MPA = 1e6  # MPa -> Pa
+MPAS = 1e-3  # mPa·s -> Pa·s (dynamic viscosity)
 G_MM = 1e-6  # g·mm -> kg·m (static unbalance)
 G_MM2 = 1e-9  # g·mm² -> kg·m² (couple unbalance)
 RPM = 2.0 * math.pi / 60.0  # rpm -> rad/s

@@ -497,7 +497,8 @@ class BallSFDBearing(Bearing):
         damper = spec.damper
         prm_d, ws_d = _pack_film(damper, damper.model, "outer", None)
         head[[P_DD, P_DL, P_DC]] = damper.diameter, damper.length, damper.clearance
-        head[[P_DMU, P_PS, P_DMODEL]] = float(spec.oil.dynamic_viscosity(spec.supply_temperature)), spec.supply_pressure, FILM_MODEL_IDS[damper.model]
+        head[[P_DMU, P_PS, P_DMODEL]] = (float(spec.oil.dynamic_viscosity(spec.supply_temperature)) if damper.viscosity is None
+                                          else damper.viscosity), spec.supply_pressure, FILM_MODEL_IDS[damper.model]
         head[[P_DOFF, P_DLEN]] = N_HEAD, prm_d.size
         head[[P_AXOFF, P_AXLEN]] = N_HEAD + prm_d.size, 0
         head[[P_THOFF, P_THLEN]] = N_HEAD + prm_d.size + AXIAL_TABLE_LEN, 0

@@ -6,7 +6,8 @@ temperatures (first-order thermal lags). Per evaluation:
 * operating clearances from the thermal expansion of shaft, ring and housing (seed 003 Table 3 and its
   coefficients): the ring at its node temperature of the heat-path network (``ffrb_thermal``), the
   shaft and housing at their given temperatures (or, when not given, that of the adjacent film);
-* viscosities from the oil's Walther law at the film temperatures;
+* viscosities from the oil's Walther law at the film temperatures, or held at a value the model file
+  gives for the film (``viscosity_mPas``; the film temperature still follows the heat paths);
 * inner film (journal in ring, surfaces spinning at Ω_J and ω_R) and outer film (ring in housing,
   ω_R and 0) from their film models; a central circumferential groove splits a short or table film
   into two lands (``film.lands``);
@@ -47,7 +48,9 @@ from turbobearing.units import ZERO_CELSIUS
 # --- packed parameters ----------------------------------------------------------------------------
 (P_MASS, P_IP, P_G, P_DI, P_LI, P_CI, P_DO, P_LO, P_CO, P_OIL_A, P_OIL_B, P_OIL_RHO, P_PS, P_TS,
  P_HOLES, P_SIGMA_I, P_SIGMA_O, P_MODEL_I, P_MODEL_O, P_GROOVE_I, P_GROOVE_O, P_OFF_I, P_LEN_I, P_OFF_O,
- P_LEN_O, P_WS_I, P_WSLEN_I, P_WS_O, P_WSLEN_O, P_OFF_TH, P_LEN_TH, N_HEAD) = range(32)
+ P_LEN_O, P_WS_I, P_WSLEN_I, P_WS_O, P_WSLEN_O, P_OFF_TH, P_LEN_TH,
+ P_MU_I, P_MU_O,  # fixed film viscosities (Pa s; NaN: the oil's Walther law at the film temperature)
+ N_HEAD) = range(34)
 _OIL_LO, _OIL_HI = T_MIN_C + ZERO_CELSIUS, T_MAX_C + ZERO_CELSIUS
 
 # --- states ---------------------------------------------------------------------------------------
@@ -117,6 +120,13 @@ def film_temperatures(p, state, speed):
 
 
 @njit(cache=True)
+def film_viscosity(p, slot, t):
+    """Dynamic viscosity (Pa s) of a film at temperature t (K): the fixed value in ``p[slot]`` if given,
+    else the oil's Walther law."""
+    return p[slot] if p[slot] == p[slot] else oil_dynamic_viscosity(p[P_OIL_A:P_OIL_RHO + 1], t)
+
+
+@njit(cache=True)
 def operating_geometry(p, t_inner, t_outer, speed):
     """(D_i, c_i, D_o, c_o) at the film temperatures: thermal growth of shaft, ring (its node temperature
     between the films) and housing at their temperatures for shaft ``speed``."""
@@ -139,8 +149,8 @@ def floating_ring_kernel(p, ws, state, kin, dstate, out):
     w_j = kin[KIN_OMEGA]
     t_i, t_o = film_temperatures(p, state, w_j)
     d_i, c_i, d_o, c_o = operating_geometry(p, t_i, t_o, w_j)
-    mu_i = oil_dynamic_viscosity(p[P_OIL_A:P_OIL_RHO + 1], t_i)
-    mu_o = oil_dynamic_viscosity(p[P_OIL_A:P_OIL_RHO + 1], t_o)
+    mu_i = film_viscosity(p, P_MU_I, t_i)
+    mu_o = film_viscosity(p, P_MU_O, t_o)
     w_r = state[S_W]
 
     # centrifugal head across the feed holes (hole ends at the ring bore and the ring outer surface)
@@ -355,6 +365,7 @@ class FloatingRingBearing(Bearing):
         head[[P_OFF_TH, P_LEN_TH]] = N_HEAD + prm_i.size + prm_o.size, prm_th.size
         self._ws0 = np.concatenate([ws_i, ws_o])  # film workspaces: warm starts of direct Reynolds films
         head[[P_WS_I, P_WSLEN_I, P_WS_O, P_WSLEN_O]] = 0, ws_i.size, ws_i.size, ws_o.size
+        head[[P_MU_I, P_MU_O]] = [math.nan if f.viscosity is None else f.viscosity for f in (spec.inner, spec.outer)]
         self.params = np.concatenate([head, prm_i, prm_o, prm_th])
 
     def workspace(self):
@@ -410,7 +421,9 @@ class FloatingRingBearing(Bearing):
                                      float(t_outer))
 
     def viscosities(self, t_inner, t_outer):
-        return self.spec.oil.dynamic_viscosity(t_inner), self.spec.oil.dynamic_viscosity(t_outer)
+        """(mu_i, mu_o) in Pa s at the film temperatures (K): the fixed values where the model gives them."""
+        return tuple(self.spec.oil.dynamic_viscosity(t) if f.viscosity is None else f.viscosity
+                     for f, t in ((self.spec.inner, t_inner), (self.spec.outer, t_outer)))
 
     def petroff_speed_ratio(self, t_inner, t_outer, speed=0.0):
         """Ω_R/Ω_J of concentric films from the balance of their Couette torques:

@@ -16,6 +16,7 @@ from turbobearing.lubricant import T_MAX_C, T_MIN_C, Oil
 from turbobearing.units import ZERO_CELSIUS
 
 FILM_MODELS = ("short", "database", "reynolds")
+VISCOSITY_MAX = 10.0  # Pa s, largest fixed film viscosity accepted (an SAE 40 oil near 0 °C)
 CAVITATION_MODELS = ("reynolds", "jfo", "none")  # "none": full (2π) film, short-bearing model only
 
 
@@ -46,6 +47,9 @@ class FilmSpec:
     roughness_outer: float = 0.2e-6  # m, Ra of the bore
     circumferential_groove_width: float = 0.0  # m, a central supply groove in the bore (0 = none)
     axial_grooves: tuple[AxialGroove, ...] = ()
+    # Pa s, a dynamic viscosity held fixed (isothermal studies, published models that give eta); None: the
+    # oil's viscosity law at the film temperature. The film temperature still follows its heat balance.
+    viscosity: float | None = None
 
     def check(self, where: str) -> None:
         check_range(f"{where}.diameter", self.diameter, 0.0, lo_inclusive=False, scale=1e-3, unit=" mm")
@@ -63,6 +67,9 @@ class FilmSpec:
         check_range(f"{where}.roughness_inner", self.roughness_inner, 0.0, scale=1e-6, unit=" µm")
         check_range(f"{where}.roughness_outer", self.roughness_outer, 0.0, scale=1e-6, unit=" µm")
         check_range(f"{where}.circumferential_groove_width", self.circumferential_groove_width, 0.0, 0.5 * self.length, scale=1e-3, unit=" mm")
+        if self.viscosity is not None:
+            check_range(f"{where}.viscosity", self.viscosity, 0.0, VISCOSITY_MAX, lo_inclusive=False, scale=1e-3,
+                        unit=" mPa·s")
         starts = []
         for i, g in enumerate(self.axial_grooves):
             check_range(f"{where}.axial_groove[{i}].arc", g.arc, 0.0, 2 * math.pi, lo_inclusive=False, scale=math.pi / 180, unit="°")

@@ -53,6 +53,7 @@ UNITS: dict[str, tuple[dict[str, int], float, float]] = {
     "MPa": ({"kg": 1, "m": -1, "s": -2}, 1e6, 0.0),
     "GPa": ({"kg": 1, "m": -1, "s": -2}, 1e9, 0.0),
     "Pa.s": ({"kg": 1, "m": -1, "s": -1}, 1.0, 0.0),
+    "mPa.s": ({"kg": 1, "m": -1, "s": -1}, 1e-3, 0.0),
     "cSt": ({"m": 2, "s": -1}, 1e-6, 0.0),
     "m3/s": ({"m": 3, "s": -1}, 1.0, 0.0),
     "K": ({"K": 1}, 1.0, 0.0),
@@ -74,7 +75,7 @@ UNITS: dict[str, tuple[dict[str, int], float, float]] = {
 _SUFFIX = [
     ("_Nms_per_rad", "N.m.s/rad"), ("_Nm_per_rad", "N.m/rad"), ("_Ns_per_m", "N.s/m"), ("_N_per_m", "N/m"),
     ("_W_per_mK", "W/(m.K)"), ("_W_per_K", "W/K"), ("_per_K", "1/K"), ("_kg_per_m3", "kg/m3"), ("_m_per_s2", "m/s2"), ("_per_s", "1/s"),
-    ("_kgm2", "kg.m2"), ("_gmm2", "g.mm2"), ("_gmm", "g.mm"), ("_GPa", "GPa"), ("_MPa", "MPa"), ("_cSt", "cSt"),
+    ("_kgm2", "kg.m2"), ("_gmm2", "g.mm2"), ("_gmm", "g.mm"), ("_GPa", "GPa"), ("_MPa", "MPa"), ("_mPas", "mPa.s"), ("_cSt", "cSt"),
     ("_rpm", "rpm"), ("_deg", "deg"), ("_mm", "mm"), ("_um", "um"), ("_kg", "kg"), ("_C", "degC"), ("_N", "N"),
     ("_s", "s"),
 ]
@@ -118,7 +119,8 @@ _DESCRIPTIONS = {
     "supply_pressure_MPa": "oil supply pressure (gauge)", "supply_temperature_C": "oil supply temperature",
     "diameter_mm": "diameter", "clearance_um": "radial clearance (nominal, at the reference temperature)",
     "roughness_inner_um": "roughness Ra of the inner surface", "roughness_outer_um": "roughness Ra of the bore",
-    "circumferential_groove_mm": "width of a central circumferential groove", "position_deg": "angle of the first groove centre",
+    "circumferential_groove_mm": "width of a central circumferential groove",
+    "viscosity_mPas": "dynamic viscosity held fixed (replaces the oil's viscosity law in this film)", "position_deg": "angle of the first groove centre",
     "arc_deg": "angular width", "depth_um": "depth", "axial_position_mm": "axial position from the film mid-plane",
     "angle_deg": "angle of the first hole", "shaft_C": "shaft temperature", "housing_C": "housing temperature",
     "inner_film_C": "inner film temperature (held)", "outer_film_C": "outer film temperature (held)",

@@ -26,6 +26,7 @@ from turbobearing.bearings.specs import (
     SpeedTable,
     ThermalSpec,
     ThrustSpec,
+    VISCOSITY_MAX,
 )
 from turbobearing.errors import ModelFileError, ParameterError
 from turbobearing.lubricant import SAE_GRADES, Oil
@@ -43,7 +44,7 @@ from turbobearing.rotor.components import (
 )
 from turbobearing.speed_profile import SpeedProfile
 from turbobearing.speed_table import SpeedTable
-from turbobearing.units import DEG, G_MM, G_MM2, GPA, MM, MPA, RPM, UM, celsius_to_kelvin
+from turbobearing.units import DEG, G_MM, G_MM2, GPA, MM, MPA, MPAS, RPM, UM, celsius_to_kelvin
 
 BUILTIN_PACKAGE = "turbobearing.model.builtin"
 
@@ -285,6 +286,7 @@ def _film(t: Table) -> FilmSpec:
         roughness_outer=t.nonnegative("roughness_outer_um", 0.2) * UM,
         circumferential_groove_width=t.nonnegative("circumferential_groove_mm", 0.0) * MM,
         axial_grooves=tuple(grooves),
+        viscosity=_scaled(t.number("viscosity_mPas", None, lo=0.0, hi=VISCOSITY_MAX / MPAS, lo_inclusive=False), MPAS),
     )
     t.finish()
     return f
