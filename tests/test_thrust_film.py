@@ -242,3 +242,32 @@ def test_pressure_flow_torque_matches_the_gradient_form_on_a_fine_grid(prm):
         PADS.outer_radius, epsabs=0, epsrel=1e-10)[0]
     drag = -face(prm, h, omega=omega, mu=mu, p_s=p_s)["friction_torque"]
     assert drag - couette == pytest.approx(ref, rel=0.02)
+
+
+def test_sector_table_from_the_user_cache_equals_a_fresh_build(tmp_path, monkeypatch):
+    """A later process loads the table from the user cache: the same numbers as the build; a damaged
+    file is rebuilt, another geometry gets its own file."""
+    import dataclasses
+
+    monkeypatch.setenv("TURBOBEARING_CACHE", str(tmp_path))
+    small = dataclasses.replace(PADS, taper_fraction=0.6)
+    T._cached_table.cache_clear()
+    built = T.sector_table(small, 11, 5)
+    (path,) = tmp_path.glob("thrust-sector-*.npz")
+    T._cached_table.cache_clear()
+    loaded = T.sector_table(small, 11, 5)
+    ref = T._build_table(small, 11, 5)
+    for f in dataclasses.fields(T.SectorTable):
+        a, b, c = (getattr(t, f.name) for t in (built, loaded, ref))
+        if f.name == "pads":
+            assert a == b == c
+        else:
+            assert np.array_equal(a, c) and np.array_equal(b, c), f.name
+            assert type(b) is type(c)
+    path.write_bytes(path.read_bytes()[:-200])  # truncated
+    T._cached_table.cache_clear()
+    assert np.array_equal(T.sector_table(small, 11, 5).wedge, ref.wedge)
+    T._cached_table.cache_clear()
+    T.sector_table(dataclasses.replace(small, taper_depth=30e-6), 11, 5)
+    assert len(list(tmp_path.glob("thrust-sector-*.npz"))) == 2
+    T._cached_table.cache_clear()

@@ -1,4 +1,5 @@
-"""Storage of film databases: ``.npz`` files with a JSON header and a content hash, and the user cache.
+"""Storage of film databases: ``.npz`` files with a JSON header and a content hash, and the user cache;
+``cached_arrays`` keeps smaller precomputed tables (a thrust pad's fields) there the same way.
 
 A database is a dict ``{"eps": (n_eps,), "ld": (n_ld,), "tables": (n_tab, n_ld, ...), "meta": {...}}``
 plus, for the combined kind, ``"beta": (n_beta,)``.  ``meta`` records the kind, format version, grid,
@@ -12,6 +13,7 @@ import hashlib
 import io
 import json
 import os
+import zipfile
 from pathlib import Path
 
 import numpy as np
@@ -96,3 +98,38 @@ def cached_or_build(settings, build, kind, fmt, tables):
     db["hash"] = content_hash(db)
     db["path"] = str(path)
     return db
+
+
+def cached_arrays(kind, settings, build):
+    """The dict of float64 arrays ``build()`` returns, stored in the user cache under a hash of ``settings``
+    (a JSON-able dict; put the builder's source hash in it) and loaded from there by later processes. A
+    damaged file (content hash mismatch) is rebuilt."""
+    path = cache_dir() / f"{kind}-{hashlib.sha256(json.dumps(settings, sort_keys=True).encode()).hexdigest()[:16]}.npz"
+    if path.is_file():
+        try:
+            with np.load(path, allow_pickle=False) as z:
+                arrays = {k: z[k] for k in z.files if k != "hash"}
+                stored = str(z["hash"])
+            if stored == _arrays_hash(arrays):
+                return arrays
+        except (OSError, ValueError, KeyError, zipfile.BadZipFile):
+            pass  # unreadable: rebuild below
+    arrays = {k: np.asarray(v, dtype=np.float64) for k, v in build().items()}
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        buf = io.BytesIO()
+        np.savez(buf, hash=np.array(_arrays_hash(arrays)), **arrays)
+        tmp = path.with_name(path.name + f".{os.getpid()}.tmp")
+        tmp.write_bytes(buf.getvalue())
+        os.replace(tmp, path)  # atomic: a concurrent reader never sees half a file
+    except OSError:
+        pass  # a read-only cache costs the build next time, nothing else
+    return arrays
+
+
+def _arrays_hash(arrays):
+    h = hashlib.sha256()
+    for k in sorted(arrays):
+        h.update(k.encode())
+        h.update(np.ascontiguousarray(arrays[k], dtype=np.float64).tobytes())
+    return h.hexdigest()

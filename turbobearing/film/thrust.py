@@ -37,9 +37,12 @@ Greenwood–Tripp asperity contact (``film.contact``) of one collar face with al
 
 from __future__ import annotations
 
+import dataclasses
 import functools
+import hashlib
 import math
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 from numba import njit
@@ -377,7 +380,8 @@ REFINE = 3  # the table's fields are solved on a grid REFINE times finer than th
 
 def sector_table(pads: SectorPads, n_theta: int = 31, n_r: int = 15, where: str = "axial_bearing") -> SectorTable:
     """The table of one pad (both faces of a bearing share it when their pads are alike), built once per
-    process and geometry (about 1 s).
+    geometry (about 1 s) and kept in the user cache (``dbstore.cached_arrays``, keyed by the geometry, the
+    grid and this file's source): it was 1.7 s of every ``turbobearing runup tc-ffrb`` on the loaded machine.
 
     The fields are solved on a grid ``REFINE`` times finer and sampled at the kernel's (n_r, n_theta)
     nodes; every integral (loads, torques, flows) comes from the fine grid, and each sampled field is
@@ -388,10 +392,27 @@ def sector_table(pads: SectorPads, n_theta: int = 31, n_r: int = 15, where: str 
     pads.check(where)
     n_theta = int(check_range(f"{where}.grid[0]", n_theta, 5, 201))
     n_r = int(check_range(f"{where}.grid[1]", n_r, 3, 201))
-    return _build_table(pads, n_theta, n_r)
+    return _cached_table(pads, n_theta, n_r)
 
 
 @functools.lru_cache(maxsize=16)
+def _cached_table(pads: SectorPads, n_theta: int, n_r: int) -> SectorTable:
+    from turbobearing.film.dbstore import cached_arrays
+
+    names = [f.name for f in dataclasses.fields(SectorTable) if f.name != "pads"]
+    settings = {"pads": dataclasses.asdict(pads), "grid": [n_theta, n_r], "source": _SOURCE_HASH}
+
+    def build():
+        t = _build_table(pads, n_theta, n_r)
+        return {n: getattr(t, n) for n in names}
+
+    arrays = cached_arrays("thrust-sector", settings, build)
+    return SectorTable(pads, **{n: float(arrays[n]) if arrays[n].ndim == 0 else arrays[n] for n in names})
+
+
+_SOURCE_HASH = hashlib.sha1(Path(__file__).read_bytes()).hexdigest()[:16]
+
+
 def _build_table(pads: SectorPads, n_theta: int, n_r: int) -> SectorTable:
     fine = _sector_grid(pads, REFINE * (n_theta - 1) + 1, REFINE * (n_r - 1) + 1)
     theta, rho = fine.s, fine.c
