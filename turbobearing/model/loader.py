@@ -28,6 +28,7 @@ from turbobearing.bearings.specs import (
     TemperatureTable,
     ThermalSpec,
     ThrustSpec,
+    VISCOSITY_MAX,
 )
 from turbobearing.errors import ModelFileError, ParameterError
 from turbobearing.lubricant import SAE_GRADES, Oil
@@ -44,8 +45,8 @@ from turbobearing.rotor.components import (
     Spring,
 )
 from turbobearing.speed_profile import SpeedProfile
-from turbobearing.speed_table import SpeedTable as SplineTable  # cubic (thrust); SpeedTable: linear (temperatures)
-from turbobearing.units import DEG, G_MM, G_MM2, GPA, MM, MPA, RPM, UM, celsius_to_kelvin
+from turbobearing.speed_table import SpeedTable
+from turbobearing.units import DEG, G_MM, G_MM2, GPA, MM, MPA, MPAS, RPM, UM, celsius_to_kelvin
 
 BUILTIN_PACKAGE = "turbobearing.model.builtin"
 
@@ -300,6 +301,7 @@ def _film(t: Table) -> FilmSpec:
         roughness_outer=t.nonnegative("roughness_outer_um", 0.2) * UM,
         circumferential_groove_width=t.nonnegative("circumferential_groove_mm", 0.0) * MM,
         axial_grooves=tuple(grooves),
+        viscosity=_scaled(t.number("viscosity_mPas", None, lo=0.0, hi=VISCOSITY_MAX / MPAS, lo_inclusive=False), MPAS),
     )
     t.finish()
     return f
@@ -484,7 +486,7 @@ def _thrust(t: Table) -> ThrustSpec:
     if len(speeds) < 2 or any(b <= a for a, b in zip(speeds, speeds[1:])):
         raise t.error("speed_rpm", f"= {speeds} must hold at least two strictly increasing speeds")
     spec = ThrustSpec(
-        table=SplineTable(tuple(float(s) * RPM for s in speeds), tuple(float(f) for f in forces), "thrust"),
+        table=SpeedTable(tuple(float(s) * RPM for s in speeds), tuple(float(f) for f in forces), "thrust"),
         contact_radius=t.positive("contact_radius_mm", 20.0) * MM,
         contact_modulus=t.positive("E_GPa", 208.0) * GPA,
         contact_poisson=t.number("nu", 0.3, lo=0.0, hi=0.5, hi_inclusive=False),
