@@ -173,7 +173,7 @@ class _FmpyWrapperSlave:
 def fmi_call_timing(model, fmus, duration, h=5e-6, repeats=3):
     """The run-up's first ``duration`` s, interface coupling through FMI at ``h``: us per communication
     step with the master's direct library calls against FMPy's wrapper methods, alternating in one
-    process (best of ``repeats``; the machine is shared: see the load printed)."""
+    process, the order alternating (best of ``repeats``; the machine is shared: see the load printed)."""
     import os
 
     from turbobearing.cosim import master as M
@@ -183,8 +183,10 @@ def fmi_call_timing(model, fmus, duration, h=5e-6, repeats=3):
     cosimulate(model, fmus, 2 * h * 20, h, "interface", None, record_every=10)  # compile / load
     best = {"FMPy wrappers": np.inf, "direct calls": np.inf}
     parts = {}
-    for _ in range(repeats):
-        for label, cls in (("FMPy wrappers", wrapped), ("direct calls", direct)):
+    variants = [("FMPy wrappers", wrapped), ("direct calls", direct)]
+    for k in range(repeats):
+        # the order alternates: on a shared machine the second run of a pair was measured up to 25 % off
+        for label, cls in (variants if k % 2 else variants[::-1]):
             M.FmuSlave = cls
             try:
                 s = cosimulate(model, fmus, duration, h, "interface", None, record_every=10).stats
