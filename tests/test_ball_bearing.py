@@ -89,15 +89,23 @@ def test_ball_forces_balance_and_turn_with_the_cage(pair):
 
 
 def test_pair_carries_the_thrust_and_the_compressor_bearing_is_unloaded(tc_ball, pair):
-    thrust = tc_ball.thrust.table
+    from turbobearing.bearings.ball_axial import axial_position
+    from turbobearing.bearings.factory import axial_elements
+    from turbobearing.rotor import build_rotor
+
+    load = axial_elements(tc_ball, build_rotor(tc_ball.rotor).total_mass)
+    thrust = tc_ball.axial_load.table
     axial = {}
     for rpm in (0.0, 10000.0, 15000.0, 25000.0, 37000.0, 50000.0):
         w = rpm * RPM
-        outs = [b.outputs(b.initial_state(), kinematics((0.0, 0.0, 0.0, 0.0), w)) for b in pair]
-        # the balls' axial forces on the shaft balance the rotor's thrust (seed 004 Table 1 spline): at the
-        # tables' knots exactly, between them within the spline's error
-        assert -sum(o["axial.force"] for o in outs) == pytest.approx(float(thrust(w)), rel=0.015)
-        assert outs[0]["thrust"] == pytest.approx(float(thrust(w)), rel=1e-12)
+        z = axial_position(pair + load, w)
+        outs = [b.outputs(b.axial_start_state(z, w), kinematics((0.0, 0.0, 0.0, 0.0), w, axial=(z, 0.0, 0.0, 0.0)))
+                for b in pair]
+        # the balls' axial forces on the shaft balance the rotor's thrust (seed 004 Table 1 spline), and the
+        # cartridges' stops, signed by the bearings' thrust directions, carry it to the housing
+        assert -sum(o["axial.force"] for o in outs) == pytest.approx(float(thrust(w)), rel=1e-6)
+        assert sum(b.spec.thrust_direction * o["cartridge.axial_contact_force"] for b, o in zip(pair, outs)) == \
+            pytest.approx(float(thrust(w)), rel=1e-6)
         axial[rpm] = [abs(o["axial.force"]) for o in outs]
     # standstill: each bearing its 50 N preload plus/minus its share of the 100 N thrust
     assert axial[0.0][0] - axial[0.0][1] == pytest.approx(100.0, rel=1e-6)

@@ -1,7 +1,8 @@
 """The ball bearing as an FMU (BallBearingSFD.fmu) and tc-ball co-simulated against its monolithic run.
 
 References: the monolithic model (rosw, rtol 1e-6) on the same constant-speed run, through the rotor and
-bearing FMUs (interface coupling, the master's default) and through the whole-system FMU."""
+bearing FMUs (interface coupling, the master's default; without the rotor's axial coordinate, which the
+decomposed system does not carry yet) and through the whole-system FMU (with it)."""
 
 from __future__ import annotations
 
@@ -26,12 +27,15 @@ NOSE = "outputs/compressor_nose/x"
 HERTZ = "bearings/compressor/inner.p_max"
 
 
+def _monolithic(model):
+    return simulate(AssembledSystem(model, SpeedProfile.constant(RPM * math.pi / 30, 1.0)), T, rtol=1e-6,
+                    sample_rate=200e3, progress=None)
+
+
 @pytest.fixture(scope="module")
 def setup(fmus_tc_ball):
     model = load_model("tc-ball")
-    ref = simulate(AssembledSystem(model, SpeedProfile.constant(RPM * math.pi / 30, 1.0)), T, rtol=1e-6,
-                   sample_rate=200e3, progress=None)
-    return model, fmus_tc_ball, ref
+    return model, fmus_tc_ball, _monolithic(model)
 
 
 def _err(rec, ref, ch, after=0.002):
@@ -53,7 +57,10 @@ def test_ball_bearing_fmu_validates_and_lists_its_variables(setup):
 
 
 def test_cosim_matches_monolithic(setup):
-    model, fmus, ref = setup
+    # the decomposed system has no axial coordinate yet (the balls carry their preload, not the thrust):
+    # its reference is the monolithic model without it
+    model, fmus, _ = setup
+    ref = _monolithic(model.without_axial())
     rec = cosimulate(model, fmus, T, 5e-6, "interface", operation_values(RPM, RPM, 1.0), inprocess=True)
     assert [ch for ch, _ in rec.channels] == [ch for ch, _ in ref.channels]  # the monolithic layout
     assert _err(rec, ref, NOSE) < 0.02

@@ -102,3 +102,32 @@ def test_campbell_critical_speeds_follow_the_preload(tc_ball):
     (k_lo, c_lo), (k_hi, c_hi) = crit
     assert k_hi > 2.0 * k_lo > 0.0
     assert len(c_lo) >= 2 and len(c_hi) >= 2 and c_hi[0] > c_lo[0] and c_hi[1] > c_lo[1]
+
+
+def test_axial_forces_balance_the_thrust_on_the_rotors_axial_coordinate(tc_ball):
+    """Balanced tc-ball at 40 krpm, short run: the balls' axial forces on the rotor's axial coordinate sum
+    to the thrust of seed 004 Table 1 (the rotor's axial momentum balance), the cartridges' stops, signed by
+    the bearings' thrust directions, carry it to the housing, and each stop's penetration is the Hertz
+    closed form δ = (9 F² / (16 E*² R))^(1/3) of its force, its pressure p0 = (6 F E*² / (π³ R²))^(1/3)
+    (crowning radius 20 mm, steel on steel)."""
+    bodies = tuple(dataclasses.replace(b, unbalance=0.0) for b in tc_ball.rotor.bodies)
+    model = dataclasses.replace(tc_ball, rotor=dataclasses.replace(tc_ball.rotor, bodies=bodies))
+    w = 40000 * RPM
+    system = AssembledSystem(model, SpeedProfile.constant(w, 1.0))
+    r = simulate(system, 0.0005, rtol=1e-5, sample_rate=100e3, progress=None)
+    thrust = float(tc_ball.axial_load.table(w))
+    assert r["bearings/axial_load/thrust"] == pytest.approx(np.full(len(r.time), thrust), rel=1e-12)
+    balls = r["bearings/turbine/axial.force"] + r["bearings/compressor/axial.force"]
+    assert balls == pytest.approx(np.full(len(r.time), -thrust), rel=0.01)
+    stops = r["bearings/turbine/cartridge.axial_contact_force"] - r["bearings/compressor/cartridge.axial_contact_force"]
+    assert stops == pytest.approx(np.full(len(r.time), thrust), rel=0.01)
+    e_star = 208e9 / (2.0 * (1.0 - 0.3**2))
+    for b in ("turbine", "compressor"):
+        f = r[f"bearings/{b}/cartridge.axial_contact_force"][-1]
+        assert f > 0.0
+        delta = (9.0 * f**2 / (16.0 * e_star**2 * 0.02)) ** (1.0 / 3.0)
+        assert r[f"bearings/{b}/cartridge.axial_penetration"][-1] == pytest.approx(delta, rel=1e-6)
+        p0 = (6.0 * f * e_star**2 / (math.pi**3 * 0.02**2)) ** (1.0 / 3.0)
+        assert r[f"bearings/{b}/cartridge.axial_contact_pressure"][-1] == pytest.approx(p0, rel=1e-9)
+    # the thrust (+z) loads the turbine-side bearing (thrust_direction +z) and unloads the compressor side
+    assert r["bearings/turbine/cartridge.axial_contact_force"][-1] > r["bearings/compressor/cartridge.axial_contact_force"][-1] + 0.9 * thrust

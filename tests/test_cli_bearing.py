@@ -74,8 +74,9 @@ def test_bearing_command_ball_bearings():
     d = json.loads(r.stdout)
     t, c = d["bearings"]["turbine"], d["bearings"]["compressor"]
     assert t["kind"] == c["kind"] == "ball_sfd"
-    assert t["thrust_N"] == pytest.approx(200.0, rel=1e-6)
+    # the journals' weight deflection adds to the balls' axial forces of the centred start solve
     assert t["axial_force_N"] + c["axial_force_N"] == pytest.approx(-200.0, rel=0.02)
+    assert t["cartridge_axial_contact_force_N"] - c["cartridge_axial_contact_force_N"] == pytest.approx(200.0, rel=0.02)
     assert t["ball_load_N_inner"] > c["ball_load_N_inner"]
     for b in (t, c):
         assert b["ball_load_N_outer"] > b["ball_load_N_inner"]  # centrifugal force on the outer race

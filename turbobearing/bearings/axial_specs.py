@@ -11,6 +11,7 @@ import numpy as np
 from turbobearing.errors import ParameterError, check_range
 from turbobearing.film.thrust import SectorPads
 from turbobearing.lubricant import Oil
+from turbobearing.speed_table import SpeedTable
 
 
 @dataclass(frozen=True)
@@ -21,6 +22,7 @@ class AxialLinearSpec:
     node: int
     stiffness: float  # N/m
     damping: float  # N s/m
+    kind: str = "linear"  # the model file's kind
 
     def check(self) -> None:
         w = f"axial_bearing {self.name!r}"
@@ -53,6 +55,7 @@ class ThrustBearingSpec:
     thermal_time_constant: float = 0.5  # s
     temperature: float | None = None  # K, held when given
     roughness: float = 0.4e-6  # m, composite rms of pad and collar (Greenwood–Tripp contact)
+    kind: str = "thrust"  # the model file's kind
 
     def check(self) -> None:
         w = f"axial_bearing {self.name!r}"
@@ -83,17 +86,22 @@ class AxialLoadSpec:
     axis_tilt: float = 0.0  # rad
     gravity: float = 9.81  # m/s², the whole of it (the model's lateral gravity is g cos(tilt))
 
+    @property
+    def table(self):
+        """The thrust table as a ``speed_table.SpeedTable`` (None without one)."""
+        if not self.speeds:
+            return None
+        return SpeedTable(tuple(self.speeds), tuple(self.forces), "axial_load.speed_rpm/thrust_N")
+
     def check(self) -> None:
         check_range("axial_load.force_N", self.constant, unit=" N")
         check_range("axial_load.axis_tilt_deg", math.degrees(self.axis_tilt), -90.0, 90.0, unit="°")
         if len(self.speeds) != len(self.forces):
             raise ParameterError(f"axial_load.speed_rpm has {len(self.speeds)} values but thrust_N has {len(self.forces)}")
         if self.speeds:
-            if len(self.speeds) < 2:
-                raise ParameterError("axial_load.speed_rpm needs at least 2 speeds for a thrust table")
             s = np.asarray(self.speeds)
-            if not np.all(np.isfinite(s)) or np.any(s < 0.0) or np.any(np.diff(s) <= 0.0):
-                raise ParameterError(f"axial_load.speed_rpm = {list(np.round(s * 30 / math.pi, 3))} must be >= 0 and "
-                                     "strictly increasing")
+            if len(s) < 2 or not np.all(np.isfinite(s)) or np.any(s < 0.0) or np.any(np.diff(s) <= 0.0):
+                raise ParameterError(f"axial_load.speed_rpm = {list(np.round(s * 30 / math.pi, 3))} must hold at least 2 "
+                                     "speeds, >= 0 and strictly increasing")
             for f in self.forces:
                 check_range("axial_load.thrust_N", f, unit=" N")

@@ -1,74 +1,53 @@
-"""The axial load path of the ball bearings: rigid preload and the rotor's thrust shared by the pair.
+"""The axial load path of the ball bearings: rotor's axial coordinate | balls | cartridge | stop | housing.
 
-The ball bearings of a model are set up against each other with a rigid (position) preload: at standstill
-bearing b carries its preload at the axial displacement δa0_b of its inner race. The shaft's axial shift u
-relative to the cartridge then loads the bearings whose contact angle carries shaft load along its sign
-(``thrust_direction`` d_b = ±1) and unloads the others, δa_b = δa0_b + d_b u, and at each speed it takes
-the value at which the balls carry the thrust T(Ω) (seed 004 Table 1, a cubic spline):
+Each ball bearing's inner race moves with the rotor's axial coordinate z (the system's z column, shared
+with the axial kinds), its outer race with its cartridge (states cartridge.z, cartridge.vz), and the
+cartridge rests on its axial stop in the housing on the side toward the bearing's ``thrust_direction``
+d = ±1: a Hertz dry contact of crowning radius ``axial_contact_radius_mm`` (seed 004 § 3.4). With
+δa = δa0 + d (z − z_c) the inner race's axial displacement relative to the outer race and s = s0 + d z_c
+the stop's penetration, the rigid preload P sets δa0 and s0 (F_balls(δa0) = F_stop(s0) = P): at
+z = z_c = 0 balls and stop carry the preload, the preload loop closing through the spacer between the
+inner races and the housing between the stops. A thrust T on the rotor (``[axial_load]``) moves z until
 
-    Σ_b d_b F_b(δa0_b + d_b u, Ω) = T(Ω),
+    Σ_b d_b F_b(δa0_b + d_b (z − z_c,b), Ω) = T(Ω),   F_b(δa_b, Ω) = F_stop(s0_b + d_b z_c,b)   (each b),
 
-F_b the axial force of bearing b's centred ball set with the centrifugal forces of that speed (under a rigid
-preload the centrifugal wedging of the balls between the outer groove and the inner flank raises both
-bearings' axial loads with speed). The table's cubic spline meets this balance exactly at its knots and
-within ~1 % between them (the force is ~10⁸ N/m stiff in δa). The shaft's axial motion is quasi-static here (the thrust changes over seconds; the rotor has no axial degree of
-freedom in the time simulation); δa_b(Ω) goes to each bearing's kernel as a packed spline. The thrust
-reaches the housing through the cartridge's axial stop (a Hertz dry contact, seed 004 § 3.4), which each
-bearing reports. A bearing whose balls lose their preload under the thrust runs with axial clearance
-(seed 004's compressor-side bearing).
+so the stops' forces, signed by d_b, sum to the thrust: it reaches the housing through them. F_b is the
+ball set's axial force (with the centrifugal forces of the speed; the radial deflection of the journal
+adds to it in the time simulation). The compressor-side bearing that the thrust unloads loses its
+preload and runs with axial clearance (seed 004), its cartridge then held by the damper film's axial
+shear alone until the balls take it up again.
 """
 
 from __future__ import annotations
 
-import numpy as np
-
-from turbobearing.errors import ParameterError
-from turbobearing.speed_table import SpeedTable, constant_table
-
-N_SPEEDS = 57  # uniform knots of the axial displacement tables (plus the thrust table's own speeds)
+from scipy.optimize import brentq
 
 
-def shaft_shift(bearings, speed, thrust, d0=None) -> float:
-    """Axial shift u (m, +z) of the shaft relative to the cartridge at which the ball bearings carry
-    ``thrust`` (N, +z) at ``speed`` (rad/s); ``d0``: their preload displacements, if known."""
-    from scipy.optimize import brentq
+def cartridge_position(bearing, z: float, speed: float) -> float:
+    """Axial position (m) of ``bearing``'s cartridge at rest with the centred journal at z (m) and shaft
+    ``speed`` (rad/s): where the ball set's axial force and the stop's balance."""
+    from turbobearing.bearings.ball_sfd import P_DA0, P_S0
 
-    d0 = [b.preload_displacement() for b in bearings] if d0 is None else d0
+    p = bearing.params
+    d = bearing.spec.thrust_direction
+    da0, s0 = float(p[P_DA0]), float(p[P_S0])
 
-    def residual(u):
-        return sum(b.spec.thrust_direction * b.axial_force(d + b.spec.thrust_direction * u, speed)
-                   for b, d in zip(bearings, d0)) - thrust
+    def residual(w):  # w = d z_c, the stop's penetration beyond s0
+        return bearing.ball_set_force(da0 + d * z - w, speed) - bearing.stop_force(s0 + w)
 
-    step = 1e-6
-    lo, hi = -step, step
-    for _ in range(60):
-        if residual(lo) <= 0.0 <= residual(hi):
-            return brentq(residual, lo, hi, xtol=1e-15, rtol=1e-13)
-        if residual(lo) > 0.0:
-            lo *= 2.0
-        if residual(hi) < 0.0:
-            hi *= 2.0
-    toward = "+z" if thrust > 0 else "-z"
-    raise ParameterError(f"a thrust of {thrust:.4g} N toward {toward} at {speed * 30 / np.pi:.0f} rpm finds no ball "
-                         f"bearing to carry it: no bearing has thrust_direction = \"{toward}\"")
+    lo = -s0
+    if residual(lo) <= 0.0:  # balls clear of the races: the cartridge just touching its stop
+        return d * lo
+    hi = lo + 1e-7
+    while residual(hi) > 0.0:  # the residual falls with w: the stop presses, the balls unload
+        hi = lo + 2.0 * (hi - lo)
+    return d * brentq(residual, lo, hi, xtol=1e-16, rtol=1e-13)
 
 
-def set_axial_tables(bearings, thrust=None, speed_max=None) -> None:
-    """Give each ``BallSFDBearing`` of a model its axial displacement over speed (0 … ``speed_max``
-    rad/s) and the thrust table; ``thrust`` is the model's ``ThrustSpec`` (None: preload alone)."""
-    if not bearings:
-        return
-    table = None if thrust is None else thrust.table
-    top = max(speed_max or 0.0, table.speeds[-1] if table is not None else 0.0, 100.0)
-    n_table = 0 if table is None else len(table.speeds)
-    if n_table > 48:
-        raise ParameterError(f"thrust: {n_table} speeds; the ball bearings' axial tables take at most 48")
-    speeds = np.linspace(0.0, top, min(N_SPEEDS, 65 - n_table))
-    if table is not None:  # the thrust's own knots, where its spline (held beyond its ends) has kinks
-        speeds = np.union1d(speeds, np.asarray(table.speeds))
-    loads = table(speeds) if table is not None else np.zeros(speeds.size)
-    d0 = [b.preload_displacement() for b in bearings]
-    shifts = np.array([shaft_shift(bearings, w, t, d0) for w, t in zip(speeds, loads)])
-    for b, d in zip(bearings, d0):
-        b.set_axial_table(SpeedTable(tuple(speeds), tuple(d + b.spec.thrust_direction * shifts), "axial").pack())
-        b.set_thrust_table(table.pack() if table is not None else constant_table(0.0))
+def axial_position(bearings, speed: float) -> float:
+    """The rotor's axial position z (m) at which ``bearings`` (ball bearings, axial supports and loads;
+    others are skipped) balance at rest at ``speed`` (rad/s)."""
+    from turbobearing.bearings.axial import axial_equilibrium
+
+    acting = [b for b in bearings if b.axial or getattr(b, "carries_axial", False)]
+    return axial_equilibrium(acting, speed) if acting else 0.0

@@ -45,27 +45,25 @@ from turbobearing.bearings.ball_contact import (
     flash_temperature, hertz_constants, hertz_semi_axes,
 )
 from turbobearing.bearings.interface import (
-    BALL_SFD, KIN_HVX, KIN_HVY, KIN_HX, KIN_HY, KIN_JVX, KIN_JVY, KIN_JX, KIN_JY, KIN_OMEGA, N_FORCE,
-    OUT_FX, OUT_FY, OUT_HFX, OUT_HFY, OUT_HTZ, OUT_MX, OUT_MY, OUT_TZ, Bearing,
+    BALL_SFD, KIN_HVX, KIN_HVY, KIN_HVZ, KIN_HX, KIN_HY, KIN_HZ, KIN_JVX, KIN_JVY, KIN_JVZ, KIN_JX, KIN_JY, KIN_JZ,
+    KIN_OMEGA, N_FORCE, OUT_FX, OUT_FY, OUT_FZ, OUT_HFX, OUT_HFY, OUT_HFZ, OUT_HTZ, OUT_MX, OUT_MY, OUT_TZ, Bearing,
 )
 from turbobearing.bearings.specs import BallSFDSpec
 from turbobearing.film import outputs as fo
 from turbobearing.film.dispatch import FILM_MODEL_IDS, film_kernel
-from turbobearing.speed_table import constant_table, speed_table_value
 
 # --- packed parameters ----------------------------------------------------------------------------
 (P_Z, P_D, P_DM, P_RGI, P_RGO, P_A1, P_A2, P_COS0, P_K_I, P_K_O, P_KE_I, P_KE_O, P_EB_I, P_EB_O,
  P_R_I, P_R_O, P_EEFF, P_FC_I, P_FM_I, P_FC_O, P_FM_O, P_XI_I, P_XI_O, P_SIGMA, P_MU_T,
  P_K_S, P_RHOC_S, P_K_OIL, P_MBALL, P_DIR, P_MASS, P_G, P_DD, P_DL, P_DC, P_DMU, P_PS, P_DMODEL,
- P_DOFF, P_DLEN, P_AXOFF, P_AXLEN, P_THOFF, P_THLEN, P_STOP_K, P_STOP_KE, P_STOP_EB, P_STOP_R,
- P_STOP_E, P_PERBALL, P_T_OIL) = range(51)
-N_HEAD = 51
-AXIAL_TABLE_LEN = 1 + 65 + 4 * 64  # room for a spline of up to 65 knots (the axial tables)
+ P_DOFF, P_DLEN, P_DA0, P_S0, P_AXDRAG, P_STOP_K, P_STOP_KE, P_STOP_EB, P_STOP_R,
+ P_STOP_E, P_PERBALL, P_T_OIL) = range(50)
+N_HEAD = 50
 
 # --- states ---------------------------------------------------------------------------------------
-S_X, S_Y, S_VX, S_VY, S_CAGE = range(5)
-STATE_NAMES = ("cartridge.x", "cartridge.y", "cartridge.vx", "cartridge.vy", "cage.angle")
-STATE_UNITS = ("m", "m", "m/s", "m/s", "rad")
+S_X, S_Y, S_VX, S_VY, S_CAGE, S_Z, S_VZ = range(7)
+STATE_NAMES = ("cartridge.x", "cartridge.y", "cartridge.vx", "cartridge.vy", "cage.angle", "cartridge.z", "cartridge.vz")
+STATE_UNITS = ("m", "m", "m/s", "m/s", "rad", "m", "m/s")
 
 # --- diagnostics (after the N_FORCE force outputs) ------------------------------------------------
 RACE_QUANTITIES = (
@@ -77,7 +75,7 @@ N_RQ = len(RACE_QUANTITIES)
 _SUMMARY = tuple((f"{race}.{q}", u) for race in ("inner", "outer") for q, u in RACE_QUANTITIES) + (
     ("inner.loaded_balls", "-"), ("outer.loaded_balls", "-"),
     ("cage.speed", "rad/s"), ("cage.speed_ratio", "-"), ("ball.centrifugal_force", "N"),
-    ("axial.displacement", "m"), ("axial.force", "N"), ("thrust", "N"),
+    ("axial.displacement", "m"), ("axial.force", "N"), ("cartridge.z", "m"),
     ("cartridge.axial_contact_force", "N"), ("cartridge.axial_penetration", "m"), ("cartridge.axial_contact_pressure", "Pa"),
     ("cartridge.x", "m"), ("cartridge.y", "m"),
     ("damper.eps", "-"), ("damper.h_min", "m"), ("damper.p_max", "Pa"), ("damper.force", "N"),
@@ -88,7 +86,7 @@ N_SUMMARY = len(_SUMMARY)
 D = {name: N_FORCE + i for i, (name, _) in enumerate(_SUMMARY)}
 D_RACE_I = D["inner.load"]  # inner.<quantity> = D_RACE_I + RQ_*, outer.<quantity> = D_RACE_O + RQ_*
 D_RACE_O = D["outer.load"]
-(D_NLOAD_I, D_NLOAD_O, D_WC, D_WC_RATIO, D_FC, D_DA, D_FA, D_THRUST, D_STOP_F, D_STOP_PEN, D_STOP_P,
+(D_NLOAD_I, D_NLOAD_O, D_WC, D_WC_RATIO, D_FC, D_DA, D_FA, D_CZ, D_STOP_F, D_STOP_PEN, D_STOP_P,
  D_CX, D_CY, D_EPS, D_DHMIN, D_DPMAX, D_DFORCE, D_DPOWER, D_DMU, D_DCONTACT, D_BPOWER, D_POWER,
  D_UNLOADED) = [D[n] for n, _ in _SUMMARY[2 * N_RQ:]]
 D_BALLS = N_FORCE + N_SUMMARY  # per ball j: inner quantities at D_BALLS + 2 N_RQ j, outer after them
@@ -287,7 +285,10 @@ def ball_sfd_kernel(p, ws, state, kin, dstate, out):
     ey = kin[KIN_JY] - state[S_Y]
     evx = kin[KIN_JVX] - state[S_VX]
     evy = kin[KIN_JVY] - state[S_VY]
-    da = speed_table_value(p[int(p[P_AXOFF]):int(p[P_AXOFF]) + int(p[P_AXLEN])], wa)
+    sgn = p[P_DIR]
+    # the inner race's axial displacement relative to the outer race: preload + shaft shift in the cartridge
+    da = p[P_DA0] + sgn * (kin[KIN_JZ] - state[S_Z])
+    dav = sgn * (kin[KIN_JVZ] - state[S_VZ])
     a1 = p[P_A1] + da
     # nominal cage speed (free contact angle) for the centrifugal force
     wc0 = 0.5 * wa * (1.0 - d * p[P_COS0] / dm)
@@ -307,6 +308,7 @@ def ball_sfd_kernel(p, ws, state, kin, dstate, out):
     fz = 0.0
     cfx = 0.0
     cfy = 0.0
+    cfa = 0.0
     power = 0.0
     wc_sum = 0.0
     q_sum = 0.0
@@ -355,7 +357,7 @@ def ball_sfd_kernel(p, ws, state, kin, dstate, out):
             k_o, c_o = ehl_stiffness_damping(qo, do, hco, bo, u_o)
             ks = k_i + k_o
             c_eq = (c_i * k_o * k_o + c_o * k_i * k_i) / (ks * ks) if ks > 0.0 else 0.0
-            fd = c_eq * (evx * cp + evy * sp) * ca_i
+            fd = c_eq * ((evx * cp + evy * sp) * ca_i + dav * sa_i)
             qi_t = max(qi + fd, 0.0)
             qo_t = max(qo + fd, 0.0)
         elif qo > 0.0:
@@ -367,6 +369,7 @@ def ball_sfd_kernel(p, ws, state, kin, dstate, out):
         cr = qo_t * ca_o
         cfx += cr * cp
         cfy += cr * sp
+        cfa += qo_t * sa_o
 
     # damper film: the cartridge in the housing, neither spinning
     doff = int(p[P_DOFF])
@@ -375,7 +378,15 @@ def ball_sfd_kernel(p, ws, state, kin, dstate, out):
                 state[S_VX] - kin[KIN_HVX], state[S_VY] - kin[KIN_HVY], 0.0, 0.0,
                 p[P_DD], p[P_DL], p[P_DC], p[P_DMU], p[P_PS], p[doff:doff + int(p[P_DLEN])], ws[2 * z:], ff)
 
+    # the cartridge's axial stop on the housing, on its side toward thrust_direction (Hertz dry contact,
+    # seed 004 § 3.4; it carries the preload at rest), and the damper film's axial Couette shear
+    pen = p[P_S0] + sgn * (state[S_Z] - kin[KIN_HZ])
+    f_stop, _ = _contact(pen, p[P_STOP_K])
+    eps = min(ff[fo.EPS], 0.99)
+    f_drag = -p[P_AXDRAG] * (state[S_VZ] - kin[KIN_HVZ]) / math.sqrt(1.0 - eps * eps)
     m = p[P_MASS]
+    dstate[S_Z] = state[S_VZ]
+    dstate[S_VZ] = (sgn * (cfa - f_stop) + f_drag) / m
     dstate[S_X] = state[S_VX]
     dstate[S_Y] = state[S_VY]
     dstate[S_VX] = (cfx + ff[fo.FX]) / m
@@ -392,20 +403,19 @@ def ball_sfd_kernel(p, ws, state, kin, dstate, out):
     out[OUT_HFX] = -ff[fo.FX]
     out[OUT_HFY] = -ff[fo.FY]
     out[OUT_HTZ] = -out[OUT_TZ]
+    out[OUT_FZ] = sgn * fz
+    out[OUT_HFZ] = sgn * f_stop - f_drag
     out[D_NLOAD_I] = n_i
     out[D_NLOAD_O] = n_i + n_o
     out[D_WC] = wc
     out[D_WC_RATIO] = wc / wa if wa > 0.0 else 0.0
     out[D_FC] = fc
     out[D_DA] = da
-    out[D_FA] = fz * p[P_DIR]
-    thrust = speed_table_value(p[int(p[P_THOFF]):int(p[P_THOFF]) + int(p[P_THLEN])], wa)
-    out[D_THRUST] = thrust
-    # the cartridge's axial stop carries the thrust to the housing (Hertz dry contact, seed 004 § 3.4)
-    ft = abs(thrust)
-    out[D_STOP_F] = ft
-    out[D_STOP_PEN] = (ft / p[P_STOP_K]) ** (2.0 / 3.0)
-    out[D_STOP_P] = hertz_semi_axes(ft, p[P_STOP_KE], p[P_STOP_EB], p[P_STOP_R], p[P_STOP_E])[2]
+    out[D_FA] = sgn * fz
+    out[D_CZ] = state[S_Z]
+    out[D_STOP_F] = f_stop
+    out[D_STOP_PEN] = pen
+    out[D_STOP_P] = hertz_semi_axes(f_stop, p[P_STOP_KE], p[P_STOP_EB], p[P_STOP_R], p[P_STOP_E])[2] if f_stop > 0.0 else 0.0
     out[D_CX] = state[S_X]
     out[D_CY] = state[S_Y]
     out[D_EPS] = ff[fo.EPS]
@@ -447,19 +457,19 @@ def race_radii(spec: BallSFDSpec):
 class BallSFDBearing(Bearing):
     """An angular-contact ball bearing in a squeeze-film-damped cartridge, built from a ``BallSFDSpec``.
 
-    The axial displacement of the inner race over speed starts as the rigid preload alone
-    (``preload_displacement``); ``ball_axial.set_axial_tables`` replaces it by the pair's share of the
-    model's thrust. ``thrust`` is the model's ``ThrustSpec`` (its cartridge stop; None: defaults).
+    Axially the bearing sits between the rotor's axial coordinate (journal.z) and its cartridge (states
+    cartridge.z, cartridge.vz), which rests on its axial stop in the housing (``ball_axial``): at
+    journal.z = cartridge.z = housing.z = 0 balls and stop carry the rigid preload.
     """
 
     kind_id = BALL_SFD
     kernel = staticmethod(ball_sfd_kernel)
     state_names = STATE_NAMES
     state_units = STATE_UNITS
+    carries_axial = True  # a radial bearing that also acts on the journal's z DOF
 
-    def __init__(self, spec: BallSFDSpec, gravity=9.81, thrust=None):
+    def __init__(self, spec: BallSFDSpec, gravity=9.81):
         from turbobearing.bearings.floating_ring import _pack_film
-        from turbobearing.bearings.specs import ThrustSpec
 
         super().__init__(spec.name, spec.node)
         self.spec = spec
@@ -499,41 +509,47 @@ class BallSFDBearing(Bearing):
         head[[P_DD, P_DL, P_DC]] = damper.diameter, damper.length, damper.clearance
         head[[P_DMU, P_PS, P_DMODEL]] = float(spec.oil.dynamic_viscosity(spec.supply_temperature)), spec.supply_pressure, FILM_MODEL_IDS[damper.model]
         head[[P_DOFF, P_DLEN]] = N_HEAD, prm_d.size
-        head[[P_AXOFF, P_AXLEN]] = N_HEAD + prm_d.size, 0
-        head[[P_THOFF, P_THLEN]] = N_HEAD + prm_d.size + AXIAL_TABLE_LEN, 0
-        stop = ThrustSpec(table=None) if thrust is None else thrust
-        e_stop = effective_modulus(stop.contact_modulus, stop.contact_poisson, stop.contact_modulus, stop.contact_poisson)
-        k, e_bar, _, r, stiff = hertz_constants(stop.contact_radius, stop.contact_radius, e_stop)
-        head[[P_STOP_K, P_STOP_KE, P_STOP_EB, P_STOP_R, P_STOP_E]] = stiff, k, e_bar, r, e_stop
+        # the damper film's axial shear on the centred cartridge, μ π D L / c (Couette)
+        head[P_AXDRAG] = head[P_DMU] * math.pi * damper.diameter * damper.length / damper.clearance
+        # the stop: a crowned face (sphere of radius R) on a flat, the exact Hertz point contact (the
+        # elliptic fits of ``hertz_constants`` are 9 % stiff at k = 1): Q = (4/3) E* √R δ^1.5, E* = E'/2
+        e_stop = effective_modulus(spec.stop_modulus, spec.stop_poisson, spec.stop_modulus, spec.stop_poisson)
+        stiff = (2.0 / 3.0) * e_stop * math.sqrt(spec.stop_radius)
+        head[[P_STOP_K, P_STOP_KE, P_STOP_EB, P_STOP_R, P_STOP_E]] = stiff, 1.0, 0.5 * math.pi, 0.5 * spec.stop_radius, e_stop
         head[P_PERBALL] = 1.0 if spec.per_ball_outputs else 0.0
-        self.params = np.concatenate([head, prm_d, np.zeros(2 * AXIAL_TABLE_LEN)])
+        self.params = np.concatenate([head, prm_d])
         self._ws0 = np.concatenate([np.zeros(2 * spec.ball_count), ws_d])
-        self.set_axial_table(constant_table(self.preload_displacement()))
-        self.set_thrust_table(constant_table(0.0))
+        self.params[P_DA0] = self.preload_displacement()
+        self.params[P_S0] = (spec.preload / stiff) ** (2.0 / 3.0)
 
-    # ---------------------------------------------------------------- axial load path
-    def _set_table(self, off_key, len_key, packed):
-        from turbobearing.errors import ParameterError
+    # ---------------------------------------------------------------- axial load path (``ball_axial``)
+    def ball_set_force(self, displacement, speed=0.0) -> float:
+        """Axial force (N, >= 0: an angular-contact bearing carries load one way) the centred ball set
+        carries at axial ``displacement`` (m) and ``speed`` (rad/s)."""
+        return max(float(ball_set_axial_force(self.params, float(displacement), float(speed))), 0.0)
 
-        packed = np.asarray(packed, dtype=float)
-        if packed.size > AXIAL_TABLE_LEN:
-            raise ParameterError(f"bearing {self.name!r}: an axial table of {int(packed[0])} speeds exceeds the 65 it has room for")
-        off = int(self.params[off_key])
-        self.params[off:off + packed.size] = packed
-        self.params[len_key] = packed.size
+    def stop_force(self, penetration) -> float:
+        """Force (N) of the cartridge's axial stop at ``penetration`` (m; Hertz, K δ^1.5)."""
+        return float(self.params[P_STOP_K] * max(penetration, 0.0) ** 1.5)
 
-    def set_axial_table(self, packed) -> None:
-        """Axial displacement of the inner race (m, loading this bearing) over shaft speed, packed
-        (``speed_table.pack_spline``)."""
-        self._set_table(P_AXOFF, P_AXLEN, packed)
+    def axial_start_state(self, z: float, speed: float) -> np.ndarray:
+        """The bearing's states at rest with the journal centred at axial position z (m): the cartridge
+        where the balls' axial force and its stop balance (``ball_axial.cartridge_position``)."""
+        from turbobearing.bearings.ball_axial import cartridge_position
 
-    def set_thrust_table(self, packed) -> None:
-        """The rotor's axial thrust over speed (N, +z), packed; reported and carried by the cartridge stop."""
-        self._set_table(P_THOFF, P_THLEN, packed)
+        st = self.initial_state()
+        st[S_Z] = cartridge_position(self, z, speed)
+        return st
 
-    def axial_force(self, displacement, speed=0.0) -> float:
-        """Axial force (N) the centred ball set carries at axial ``displacement`` (m) and ``speed`` (rad/s)."""
-        return float(ball_set_axial_force(self.params, float(displacement), float(speed)))
+    def axial_force(self, z: float, speed: float, state=None) -> float:
+        """Axial force (N) on the centred journal at axial position z (m) at rest, the cartridge at its
+        balance (or in ``state``)."""
+        st = self.axial_start_state(z, speed) if state is None else state
+        da = self.params[P_DA0] + self.spec.thrust_direction * (z - st[S_Z])
+        return -self.spec.thrust_direction * self.ball_set_force(da, speed)
+
+    def travel(self) -> tuple[float, float]:
+        return -2e-4, 2e-4
 
     def contact_displacement(self) -> float:
         """Axial displacement (m) at which the centred balls first touch both races (the clearance taken up)."""
@@ -550,9 +566,9 @@ class BallSFDBearing(Bearing):
         if force <= 0.0:
             return d0
         hi = d0 + 1e-7
-        while self.axial_force(hi) < force:
+        while self.ball_set_force(hi) < force:
             hi = d0 + 2.0 * (hi - d0)
-        return brentq(lambda x: self.axial_force(x) - force, d0, hi, xtol=1e-16, rtol=1e-14)
+        return brentq(lambda x: self.ball_set_force(x) - force, d0, hi, xtol=1e-16, rtol=1e-14)
 
     # ---------------------------------------------------------------- interface
     def workspace(self):
@@ -562,10 +578,10 @@ class BallSFDBearing(Bearing):
         """Cartridge centred at rest, cage at angle 0."""
         return np.zeros(len(STATE_NAMES))
 
-    def start_state(self, load, speed, housing=(0.0, 0.0)):
-        """The steady operating point under ``load`` at ``speed`` (``steady_state``): the ball set deflected
-        under the load, the cartridge resting in its damper."""
-        ss = steady_state(self, load, speed, housing)
+    def start_state(self, load, speed, housing=(0.0, 0.0), z=0.0):
+        """The steady operating point under ``load`` at ``speed`` with the journal at axial position ``z``
+        (``steady_state``): the ball set deflected under the load, the cartridge resting in its damper."""
+        ss = steady_state(self, load, speed, housing, z=z)
         return ss.state, ss.journal
 
     def damper_coefficients(self) -> tuple[np.ndarray, np.ndarray]:
@@ -585,14 +601,15 @@ class BallSFDBearing(Bearing):
                                        c=p[P_DC], mu=p[P_DMU], p_s=p[P_PS], dx=1e-3 * p[P_DC])
         return K, C
 
-    def support_coefficients(self, load, speed, whirl=None) -> tuple[np.ndarray, np.ndarray]:
+    def support_coefficients(self, load, speed, whirl=None, z=0.0) -> tuple[np.ndarray, np.ndarray]:
         """(K, C) (2×2) of the whole support as the rotor sees it at whirl frequency ``whirl`` (rad/s;
         default ``speed``, where the critical speeds lie): the ball set, linearised at the steady
         operating point under ``load`` at ``speed``, in series with the cartridge mass on the damper
         film (centred), Z = ((K_b + iωC_b)⁻¹ + (−m_c ω² + iωC_d + K_d)⁻¹)⁻¹, K = Re Z, C = Im Z / ω.
-        At ω = 0 the support has no stiffness: the damper carries no static load."""
+        At ω = 0 the support has no stiffness: the damper carries no static load. ``z``: the journal's
+        axial position (``ball_axial.axial_position``: the rotor's thrust shared by the pair)."""
         w = float(speed if whirl is None else whirl)
-        ss = steady_state(self, load, speed)
+        ss = steady_state(self, load, speed, z=z)
         kb, cb = self.journal_coefficients(ss.state, ss.kinematics)
         if w == 0.0:
             return np.zeros((2, 2)), np.zeros((2, 2))
@@ -629,13 +646,14 @@ class BallSteadyState:
         return self.bearing.outputs_dict(self.out)
 
 
-def steady_state(bearing: BallSFDBearing, load, speed, housing=(0.0, 0.0), tol=1e-10) -> BallSteadyState:
+def steady_state(bearing: BallSFDBearing, load, speed, housing=(0.0, 0.0), tol=1e-10, z=0.0) -> BallSteadyState:
     """Journal and cartridge positions at which the bearing carries a constant ``load`` (N, (Wx, Wy), the
     force the rotor puts on the journal) at shaft ``speed`` (rad/s), cage at angle 0.
 
     The balls are massless and evenly spaced, so the cartridge takes the ball set's force unchanged: the
     ball set's deflection (journal relative to cartridge) and the cartridge's seat in the damper under
-    load plus its weight are two separate balances.
+    load plus its weight are two separate balances. The journal sits at axial position ``z`` (m), the
+    cartridge on its axial stop where the centred ball set's axial force puts it.
     """
     from scipy.optimize import root
 
@@ -650,8 +668,9 @@ def steady_state(bearing: BallSFDBearing, load, speed, housing=(0.0, 0.0), tol=1
     spec = bearing.spec
     ws = bearing.workspace()
     f_scale = max(math.hypot(wx, wy), 1.0)
-    state = bearing.initial_state(speed)
+    state = bearing.axial_start_state(z, speed)
     hx, hy = float(housing[0]), float(housing[1])
+    ax = (float(z), 0.0, 0.0, 0.0)
 
     def solve(residual, guess, what):
         best = None
@@ -669,7 +688,7 @@ def steady_state(bearing: BallSFDBearing, load, speed, housing=(0.0, 0.0), tol=1
 
     # ball set: journal displacement in the centred cartridge (µm unknowns)
     def balls(u):
-        kin = kinematics((1e-6 * u[0], 1e-6 * u[1], 0.0, 0.0), speed)
+        kin = kinematics((1e-6 * u[0], 1e-6 * u[1], 0.0, 0.0), speed, axial=ax)
         _, out = bearing.evaluate(state, kin, ws)
         return np.array([(out[OUT_FX] + wx) / f_scale, (out[OUT_FY] + wy) / f_scale])
 
@@ -682,7 +701,7 @@ def steady_state(bearing: BallSFDBearing, load, speed, housing=(0.0, 0.0), tol=1
     def cartridge(u):
         st = state.copy()
         st[S_X], st[S_Y] = hx + c * u[0], hy + c * u[1]
-        kin = kinematics((st[S_X] + e[0], st[S_Y] + e[1], 0.0, 0.0), speed, (hx, hy, 0.0, 0.0))
+        kin = kinematics((st[S_X] + e[0], st[S_Y] + e[1], 0.0, 0.0), speed, (hx, hy, 0.0, 0.0), ax)
         ds, _ = bearing.evaluate(st, kin, ws)
         return np.array([ds[S_VX], ds[S_VY]]) * spec.cartridge_mass / fc_scale
 
@@ -690,6 +709,6 @@ def steady_state(bearing: BallSFDBearing, load, speed, housing=(0.0, 0.0), tol=1
     u = solve(cartridge, np.array([math.cos(direction), math.sin(direction)]), "cartridge seat")
     st = state.copy()
     st[S_X], st[S_Y] = hx + c * u[0], hy + c * u[1]
-    kin = kinematics((st[S_X] + e[0], st[S_Y] + e[1], 0.0, 0.0), speed, (hx, hy, 0.0, 0.0))
+    kin = kinematics((st[S_X] + e[0], st[S_Y] + e[1], 0.0, 0.0), speed, (hx, hy, 0.0, 0.0), ax)
     _, out = bearing.evaluate(st, kin, ws)
     return BallSteadyState(bearing, st, kin, out, (wx, wy))

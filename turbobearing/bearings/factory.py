@@ -5,6 +5,7 @@ from __future__ import annotations
 import dataclasses
 
 from turbobearing.bearings.axial_linear import AxialLinearBearing
+from turbobearing.bearings.axial_load import AxialLoad
 from turbobearing.bearings.axial_specs import AxialLinearSpec, ThrustBearingSpec
 from turbobearing.bearings.ball_sfd import BallSFDBearing
 from turbobearing.bearings.floating_ring import FloatingRingBearing
@@ -27,9 +28,8 @@ def with_film_model(spec, film: str | None):
                                outer=dataclasses.replace(spec.outer, model=film))
 
 
-def build_bearing(spec, gravity=9.81, film: str | None = None, thrust=None):
-    """The bearing object of one description; a ball bearing alone keeps its rigid preload (no partner
-    to share a thrust with: ``build_bearings`` sets up the axial load path of a model's ball bearings)."""
+def build_bearing(spec, gravity=9.81, film: str | None = None):
+    """The bearing object of one description."""
     spec = with_film_model(spec, film)
     if isinstance(spec, LinearSupport):
         return LinearBearing.from_support(spec)
@@ -40,24 +40,18 @@ def build_bearing(spec, gravity=9.81, film: str | None = None, thrust=None):
     if isinstance(spec, AxialLinearSpec):
         return AxialLinearBearing(spec)
     if isinstance(spec, BallSFDSpec):
-        return BallSFDBearing(spec, gravity=gravity, thrust=thrust)
+        return BallSFDBearing(spec, gravity=gravity)
     raise ParameterError(f"unknown bearing description {type(spec).__name__}")
 
 
-def speed_range(model) -> float:
-    """Highest shaft speed (rad/s) a model's runs and modal analyses ask of its bearings, with 25 % margin."""
-    op = model.operation
-    return 1.25 * max([op.speed_start, op.speed_end, *model.campbell_speeds, 0.0])
-
-
 def build_bearings(model, film: str | None = None) -> list:
-    """The bearing objects of a model, the ball bearings with their axial load path (preload and the
-    model's thrust shared by the pair, ``ball_axial``)."""
-    from turbobearing.bearings.ball_axial import set_axial_tables
+    """The bearing objects of a model's ``[[bearing]]`` tables."""
+    return [build_bearing(s, model.gravity, film) for s in model.bearings]
 
-    bearings = [build_bearing(s, model.gravity, film, model.thrust) for s in model.bearings]
-    balls = [b for b in bearings if isinstance(b, BallSFDBearing)]
-    if model.thrust is not None and not balls:
-        raise ParameterError(f"model {model.name!r} has a [thrust] table but no ball bearing to carry it")
-    set_axial_tables(balls, model.thrust, speed_range(model))
-    return bearings
+
+def axial_elements(model, total_mass: float) -> list:
+    """The axial bearing objects of a model, then its axial load (if any) on a rotor of ``total_mass`` (kg)."""
+    out = [build_bearing(s) for s in model.axial_bearings]
+    if model.axial_load is not None:
+        out.append(AxialLoad(model.axial_load, total_mass))
+    return out

@@ -308,6 +308,9 @@ class BallSFDSpec:
     thrust_direction: int = 1
     ehl: EHLSpec = field(default_factory=EHLSpec)
     per_ball_outputs: bool = False
+    stop_radius: float = 0.02  # m, crowning radius of the cartridge's axial stop (Hertz dry contact)
+    stop_modulus: float = 208e9  # Pa
+    stop_poisson: float = 0.3
     kind: str = "ball_sfd"
 
     @property
@@ -343,22 +346,9 @@ class BallSFDSpec:
         if self.thrust_direction not in (1, -1):
             raise ParameterError(f"{where} thrust_direction = {self.thrust_direction!r} must be +1 or -1")
         check_range(f"{where} cartridge_mass", self.cartridge_mass, 0.0, lo_inclusive=False, unit=" kg")
+        check_range(f"{where} cartridge.axial_contact_radius", self.stop_radius, 0.0, lo_inclusive=False, scale=1e-3, unit=" mm")
+        check_range(f"{where} cartridge.axial_contact_E", self.stop_modulus, 0.0, lo_inclusive=False, scale=1e9, unit=" GPa")
+        check_range(f"{where} cartridge.axial_contact_nu", self.stop_poisson, 0.0, 0.5, hi_inclusive=False)
         check_range(f"{where} supply_pressure", self.supply_pressure, 0.0, 1e8, scale=1e6, unit=" MPa")
         self.damper.check(f"{where} damper")
         self.ehl.check(where)
-
-
-@dataclass(frozen=True)
-class ThrustSpec:
-    """Axial thrust on the rotor over speed (N along +z, ``table``) and the cartridge's axial stop that
-    carries it to the housing: a Hertz dry contact of crowning radius ``contact_radius`` (seed 004 § 3.4)."""
-
-    table: object  # turbobearing.speed_table.SpeedTable
-    contact_radius: float = 0.02  # m
-    contact_modulus: float = 208e9  # Pa
-    contact_poisson: float = 0.3
-
-    def __post_init__(self):
-        check_range("thrust.contact_radius", self.contact_radius, 0.0, lo_inclusive=False, scale=1e-3, unit=" mm")
-        check_range("thrust.contact_modulus", self.contact_modulus, 0.0, lo_inclusive=False, scale=1e9, unit=" GPa")
-        check_range("thrust.contact_poisson", self.contact_poisson, 0.0, 0.5, hi_inclusive=False)

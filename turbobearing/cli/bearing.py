@@ -55,7 +55,7 @@ BALL_RACE_FIELDS = (
 BALL_FIELDS = tuple((f"{key}_{race}", f"{race}.{name}", f, u) for race in ("inner", "outer")
                     for key, name, f, u in BALL_RACE_FIELDS) + (
     ("axial_force_N", "axial.force", 1.0, "N"),
-    ("thrust_N", "thrust", 1.0, "N"),
+    ("cartridge_axial_contact_force_N", "cartridge.axial_contact_force", 1.0, "N"),
     ("cage_speed_ratio", "cage.speed_ratio", 1.0, "-"),
     ("ball_centrifugal_force_N", "ball.centrifugal_force", 1.0, "N"),
     ("cartridge_eccentricity", "damper.eps", 1.0, "-"),
@@ -84,29 +84,32 @@ def operating_points(model, speed_rpm, film=None, coefficients=False):
     and ball bearing (``kind`` says which fields a row has)."""
     import dataclasses
 
-    from turbobearing.bearings.factory import build_bearings
+    from turbobearing.bearings.ball_axial import axial_position
+    from turbobearing.bearings.factory import axial_elements, build_bearings
     from turbobearing.bearings.specs import BallSFDSpec
     from turbobearing.rotor import build_rotor
     from turbobearing.rotor.statics import bearing_reactions
 
     if not speed_rpm > 0:
         raise ParameterError(f"--speed {speed_rpm} must be > 0 rpm")
-    loads = bearing_reactions(build_rotor(model.rotor), [b.node for b in model.bearings], model.gravity)
+    rotor = build_rotor(model.rotor)
+    loads = bearing_reactions(rotor, [b.node for b in model.bearings], model.gravity)
     # every ball with its own outputs (the time simulation keeps them only on request)
     specs = tuple(dataclasses.replace(s, per_ball_outputs=True) if isinstance(s, BallSFDSpec) else s for s in model.bearings)
     bearings = build_bearings(dataclasses.replace(model, bearings=specs), film)
+    z = axial_position(bearings + axial_elements(model, rotor.total_mass), speed_rpm * RPM)  # ball bearings' share
     result = {}
     for spec, b, load in zip(specs, bearings, loads):
         point = _POINTS.get(getattr(spec, "kind", None))
         if point is not None:
             result[spec.name] = {"kind": spec.kind, "load_N": [load[0], load[1]],
-                                 **point(b, load, speed_rpm * RPM, coefficients)}
+                                 **point(b, load, speed_rpm * RPM, coefficients, z)}
     if not result:
         raise ParameterError(f"model {model.name!r} has no floating-ring or ball bearings")
     return result
 
 
-def _floating_ring_point(b, load, speed, coefficients):
+def _floating_ring_point(b, load, speed, coefficients, z):
     from turbobearing.bearings.floating_ring import steady_state
 
     ss = steady_state(b, load, speed)
@@ -119,10 +122,10 @@ def _floating_ring_point(b, load, speed, coefficients):
     return row
 
 
-def _ball_point(b, load, speed, coefficients):
+def _ball_point(b, load, speed, coefficients, z):
     from turbobearing.bearings.ball_sfd import steady_state
 
-    ss = steady_state(b, load, speed)
+    ss = steady_state(b, load, speed, z=z)
     out = ss.outputs()
     row = {key: kelvin_to_celsius(out[name]) if factor is None else out[name] * factor for key, name, factor, _ in BALL_FIELDS}
     row["balls"] = {race: {key: [out[f"ball{j}.{race}.{name}"] * f for j in range(b.spec.ball_count)]

@@ -26,7 +26,7 @@ from turbobearing.errors import ParameterError, TurbobearingError
 from turbobearing.lubricant import SAE_GRADES
 
 # keys that are structural (integers that pick nodes or counts, grids) although numeric
-STRUCTURAL = frozenset({"count", "node", "repeat", "grid", "campbell_speeds_rpm", "node_z_mm"})
+STRUCTURAL = frozenset({"count", "pads", "node", "repeat", "grid", "campbell_speeds_rpm", "node_z_mm"})
 
 # FMI unit definitions: name -> (base-unit exponents, factor, offset); SI value = factor * value + offset
 UNITS: dict[str, tuple[dict[str, int], float, float]] = {
@@ -144,6 +144,14 @@ _DESCRIPTIONS = {
     "traction_coefficient": "EHL traction coefficient", "roughness_ball_um": "rms roughness of the balls",
     "roughness_race_um": "rms roughness of the raceways", "solid_conductivity_W_per_mK": "thermal conductivity of the rings",
     "solid_density_kg_per_m3": "density of the rings", "solid_heat_capacity_J_per_kgK": "heat capacity of the rings",
+    "axial_contact_radius_mm": "crowning radius of the cartridge's axial stop (Hertz dry contact)",
+    "axial_contact_E_GPa": "Young's modulus of the axial stop", "axial_contact_nu": "Poisson's ratio of the axial stop",
+    # thrust bearings
+    "collar_diameter_mm": "thrust collar diameter", "groove_angle_deg": "angular width of each radial feed groove",
+    "taper_depth_um": "depth of each pad's taper at its leading edge", "taper_fraction": "tapered share of each pad's arc",
+    "end_play_um": "total axial clearance (both films at a centred collar)",
+    "conductance_W_per_K": "heat conductance of each face into collar and thrust plate",
+    "thermal_time_constant_s": "time constant of the film temperatures", "roughness_um": "composite rms roughness of pad and collar",
 }
 for _k in ("kxx", "kxy", "kyx", "kyy"):
     _DESCRIPTIONS[f"{_k}_N_per_m"] = f"linear stiffness {_k[1:]}"
@@ -256,14 +264,15 @@ def ensure_tables(data: dict, bearing_index: int | None = None) -> dict:
     return data
 
 
-def bearing_parameters(data: dict, index: int) -> list[ModelParameter]:
-    """Parameters of bearing ``index`` of a model document (names relative to its table) + gravity."""
-    data = ensure_tables(data, index)
+def bearing_parameters(data: dict, index: int, table: str = "bearing") -> list[ModelParameter]:
+    """Parameters of bearing ``index`` of a model document's ``[[table]]`` (``bearing`` or
+    ``axial_bearing``; names relative to its table) + gravity."""
+    data = ensure_tables(data, index if table == "bearing" else None)
     out: list[ModelParameter] = []
     # no bearing name in the texts: one FMU file serves every bearing of its kind (start values per instance)
-    context = "bearing"
-    _oil_parameters(data, ("bearing", index), "", context, out)
-    _flatten(data, ("bearing", index), "", context, out, skip=frozenset({"oil", "linearized"}))
+    context = table.replace("_", " ")
+    _oil_parameters(data, (table, index), "", context, out)
+    _flatten(data, (table, index), "", context, out, skip=frozenset({"oil", "linearized"}))
     _flatten(data, ("model",), "model", "", out)
     return out
 
@@ -311,9 +320,9 @@ def model_text(source: str, params: list[ModelParameter], values: dict[str, floa
     return dumps(apply_parameters(tomllib.loads(source), params, values, bearing_index))
 
 
-def bearing_index(data: dict, name: str | None = None, kind: str | None = None) -> int:
-    """Index of the bearing named ``name`` (or the first one of ``kind``) in a model document."""
-    bearings = data.get("bearing", [])
+def bearing_index(data: dict, name: str | None = None, kind: str | None = None, table: str = "bearing") -> int:
+    """Index of the bearing named ``name`` (or the first one of ``kind``) in a model document's ``[[table]]``."""
+    bearings = data.get(table, [])
     for i, b in enumerate(bearings):
         if (name is not None and b.get("name") == name) or (name is None and b.get("kind") == kind):
             return i

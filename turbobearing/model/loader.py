@@ -25,7 +25,6 @@ from turbobearing.bearings.specs import (
     LinearCoefficients,
     SpeedTable,
     ThermalSpec,
-    ThrustSpec,
 )
 from turbobearing.errors import ModelFileError, ParameterError
 from turbobearing.lubricant import SAE_GRADES, Oil
@@ -42,7 +41,6 @@ from turbobearing.rotor.components import (
     Spring,
 )
 from turbobearing.speed_profile import SpeedProfile
-from turbobearing.speed_table import SpeedTable
 from turbobearing.units import DEG, G_MM, G_MM2, GPA, MM, MPA, RPM, UM, celsius_to_kelvin
 
 BUILTIN_PACKAGE = "turbobearing.model.builtin"
@@ -113,8 +111,10 @@ def _parse(top: Table, text: str, origin: str) -> SystemModel:
     load, gravity = axial.axial_load(top, n_nodes, gravity)
     operation, campbell = _operation(top.table("operation"))
     outputs = tuple(_output(t, n_nodes) for t in top.tables("output"))
-    thrust_t = top.table("thrust", required=False)
-    thrust = None if thrust_t is None else _thrust(thrust_t)
+    if top.table("thrust", required=False) is not None:
+        raise ModelFileError(f"{origin}: [thrust] is now [axial_load] (node, speed_rpm, thrust_N: the same cubic spline "
+                             "over speed); the cartridge's axial contact keys moved to [bearing.cartridge] "
+                             "(axial_contact_radius_mm, axial_contact_E_GPa, axial_contact_nu)")
     top.finish()
     return SystemModel(
         name=name,
@@ -127,7 +127,6 @@ def _parse(top: Table, text: str, origin: str) -> SystemModel:
         campbell_speeds=campbell,
         source=text,
         origin=origin,
-        thrust=thrust,
         axial_bearings=axial_bearings,
         axial_load=load,
     )
@@ -407,6 +406,9 @@ def _ball_sfd(t: Table, name: str, node: int) -> BallSFDSpec:
     damper = _film(t.table("damper"))
     cartridge = t.table("cartridge")
     cartridge_mass = cartridge.positive("mass_kg")
+    spec.update(stop_radius=cartridge.positive("axial_contact_radius_mm", 20.0) * MM,
+                stop_modulus=cartridge.positive("axial_contact_E_GPa", 208.0) * GPA,
+                stop_poisson=cartridge.number("axial_contact_nu", 0.3, lo=0.0, hi=0.5, hi_inclusive=False))
     cartridge.finish()
     e = t.table("ehl", required=False)
     ehl = EHLSpec()
@@ -458,23 +460,6 @@ def _ball_races(b: Table, diameter: float) -> tuple[float, float]:
         raise b.error("radial_clearance_um", f"= {clearance:g} is inconsistent with the raceways and the ball "
                                              f"((d_o − d_i − 2D)/2 = {r_clear / UM:.4g} µm)")
     return r_pitch, r_clear
-
-
-def _thrust(t: Table) -> ThrustSpec:
-    speeds = t.numbers("speed_rpm", lo=0.0)
-    forces = t.numbers("force_N")
-    if len(speeds) != len(forces):
-        raise t.error("force_N", f"has {len(forces)} values for {len(speeds)} speed_rpm values")
-    if len(speeds) < 2 or any(b <= a for a, b in zip(speeds, speeds[1:])):
-        raise t.error("speed_rpm", f"= {speeds} must hold at least two strictly increasing speeds")
-    spec = ThrustSpec(
-        table=SpeedTable(tuple(float(s) * RPM for s in speeds), tuple(float(f) for f in forces), "thrust"),
-        contact_radius=t.positive("contact_radius_mm", 20.0) * MM,
-        contact_modulus=t.positive("E_GPa", 208.0) * GPA,
-        contact_poisson=t.number("nu", 0.3, lo=0.0, hi=0.5, hi_inclusive=False),
-    )
-    t.finish()
-    return spec
 
 
 def _operation(t: Table) -> tuple[SpeedProfile, tuple[float, ...]]:

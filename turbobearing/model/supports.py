@@ -30,7 +30,8 @@ def speed_supports(model: SystemModel):
     with the cartridge on its damper at the synchronous whirl (``BallSFDBearing.support_coefficients``),
     so that critical speeds follow preload, thrust and speed; the other bearings as ``linear_supports``.
     None if the model has no ball bearing (its supports do not depend on speed)."""
-    from turbobearing.bearings.factory import build_bearings
+    from turbobearing.bearings.ball_axial import axial_position
+    from turbobearing.bearings.factory import axial_elements, build_bearings
     from turbobearing.bearings.specs import BallSFDSpec
     from turbobearing.rotor import build_rotor
     from turbobearing.rotor.statics import bearing_reactions
@@ -39,13 +40,16 @@ def speed_supports(model: SystemModel):
         return None
     fixed = {b.name: _stand_in(model, b) for b in model.bearings if not isinstance(b, BallSFDSpec)}
     bearings = build_bearings(model)
-    loads = bearing_reactions(build_rotor(model.rotor), [b.node for b in model.bearings], model.gravity)
+    rotor = build_rotor(model.rotor)
+    loads = bearing_reactions(rotor, [b.node for b in model.bearings], model.gravity)
+    axial = bearings + axial_elements(model, rotor.total_mass)
 
     def at(speed):
+        z = axial_position(axial, speed)  # the rotor's thrust shared by the ball bearings
         out = []
         for spec, b, load in zip(model.bearings, bearings, loads):
             if isinstance(spec, BallSFDSpec):
-                k, c = b.support_coefficients(load, speed)
+                k, c = b.support_coefficients(load, speed, z=z)
                 out.append(LinearSupport(spec.name, spec.node, k, c))
             else:
                 out.append(fixed[spec.name])

@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 
 from turbobearing.bearings.axial_specs import AxialLinearSpec, AxialLoadSpec, ThrustBearingSpec
-from turbobearing.bearings.specs import BallSFDSpec, FloatingRingSpec, ThrustSpec
+from turbobearing.bearings.specs import BallSFDSpec, FloatingRingSpec
 from turbobearing.rotor.components import BeamRotorSpec, JeffcottRotorSpec, LinearSupport
 from turbobearing.speed_profile import SpeedProfile
 
@@ -31,14 +31,14 @@ class SystemModel:
     campbell_speeds: tuple[float, ...]  # rad/s, default speed grid for modes/Campbell
     source: str  # the model file text, embedded in results and FMUs
     origin: str  # built-in name or file path
-    thrust: ThrustSpec | None = None  # axial thrust over speed ([thrust]); carried by the ball bearings
     axial_bearings: tuple[ThrustBearingSpec | AxialLinearSpec, ...] = ()
     axial_load: AxialLoadSpec | None = None
+    axial: bool = True  # False: no axial coordinate (the ball bearings at their preload, z held at 0)
 
     def without_axial(self) -> "SystemModel":
-        """The model without its axial bearings and load (the rotor FMU of a co-simulation: the axial kinds
-        have no FMU of their own yet, so the decomposed system leaves them out)."""
-        return replace(self, axial_bearings=(), axial_load=None)
+        """The model without its axial bearings, load and coordinate (the rotor FMU of a co-simulation:
+        the axial kinds have no FMU of their own yet, so the decomposed system leaves them out)."""
+        return replace(self, axial_bearings=(), axial_load=None, axial=False)
 
     def output(self, name: str) -> OutputPoint:
         for p in self.outputs:

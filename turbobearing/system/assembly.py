@@ -12,9 +12,9 @@ import math
 import numpy as np
 
 from turbobearing.bearings.axial import axial_equilibrium
-from turbobearing.bearings.axial_load import AxialLoad
 from turbobearing.bearings.coupling import InputForceBearing
-from turbobearing.bearings.factory import build_bearing, build_bearings
+from turbobearing.bearings.factory import axial_elements, build_bearings
+from turbobearing.bearings.specs import BallSFDSpec
 from turbobearing.errors import ParameterError
 from turbobearing.model.system_model import SystemModel
 from turbobearing.rotor import BeamRotor, build_rotor, craig_bampton
@@ -55,7 +55,8 @@ class AssembledSystem:
         nodes = sorted({b.node for b in model.bearings})
         if not nodes:
             raise ParameterError(f"model {model.name!r} has no bearings: a time simulation needs a supported rotor")
-        axial = axial_elements(model, full)
+        axial = axial_elements(model, full.total_mass)
+        balls = model.axial and isinstance(full, BeamRotor) and any(isinstance(s, BallSFDSpec) for s in model.bearings)
         if axial and not isinstance(full, BeamRotor):
             raise ParameterError(f"model {model.name!r}: axial bearings and loads need a beam rotor")
         if axial and full.layout.has("z"):  # the axial beam DOF at the axial nodes stay physical
@@ -64,7 +65,7 @@ class AssembledSystem:
             self.rotor = craig_bampton(full, nodes, n_modes)
         else:
             self.rotor = full
-        if axial and not full.layout.has("z"):
+        if (axial or balls) and not full.layout.has("z"):  # the ball bearings act on it too
             self.rotor = RigidAxialRotor(self.rotor)
         if external_bearings:
             self.bearings = [InputForceBearing(s.name, s.node) for s in model.bearings]
@@ -130,7 +131,8 @@ class AssembledSystem:
         loads = self.static_loads()
         rot = self.rotor
         fixed = {}
-        axial = [b for b in self.bearings if b.axial]
+        bdof = self.S[3]
+        axial = [b for i, b in enumerate(self.bearings) if bdof[i, R_.BDOF_Z] >= 0]  # with the ball bearings
         z0 = axial_equilibrium(axial, w0) if axial else 0.0
         for b in axial:
             fixed[rot.dof(b.node, "z")] = z0
@@ -138,7 +140,10 @@ class AssembledSystem:
             if b.axial:
                 y[self.state_slice(i)] = b.axial_start_state(z0, w0)
                 continue
-            st, jpos = b.start_state(loads[i], w0)
+            if bdof[i, R_.BDOF_Z] >= 0:
+                st, jpos = b.start_state(loads[i], w0, z=z0)
+            else:
+                st, jpos = b.start_state(loads[i], w0)
             y[self.state_slice(i)] = st
             fixed[rot.dof(b.node, "x")] = jpos[0]
             fixed[rot.dof(b.node, "y")] = jpos[1]
@@ -152,7 +157,31 @@ class AssembledSystem:
         q[fb] = qb
         q[free] = np.linalg.solve(rot.K[np.ix_(free, free)], f[free] - rot.K[np.ix_(free, fb)] @ qb)
         y[:n] = q
+        if isinstance(rot, RigidAxialRotor) and any(getattr(b, "carries_axial", False) for b in self.bearings):
+            self._settle_axially(y)
         return y
+
+    def _settle_axially(self, y) -> None:
+        """The rotor's axial coordinate and the ball bearings' cartridges where their axial forces balance
+        with the journals where the radial start put them (the start solve had them centred; their
+        radial deflection changes the balls' axial forces)."""
+        from scipy.optimize import root
+
+        iz = self.rotor.z_index
+        cols = [iz] + [int(self.soff[i]) + b.state_names.index("cartridge.z")
+                       for i, b in enumerate(self.bearings) if getattr(b, "carries_axial", False)]
+        rows = [self.n + iz] + [c + 1 for c in cols[1:]]  # their accelerations
+        x0 = y[cols].copy()
+        dy = np.zeros_like(y)
+        bout = np.zeros(self.bout_size)
+
+        def residual(u):
+            y[cols] = x0 + 1e-6 * u
+            R_.rhs(0.0, y, self.S, dy, bout)
+            return dy[rows] * 1e-3  # m/s² scaled
+
+        sol = root(residual, np.zeros(len(cols)), method="hybr", tol=1e-12)
+        y[cols] = x0 + 1e-6 * sol.x
 
     def static_loads(self) -> list[tuple[float, float]]:
         """Force (N) the rotor's weight puts on each journal (full rotor on rigid point supports)."""
@@ -208,6 +237,8 @@ def pack_system(rotor, bearings, output_rows, profile, polar_inertia, gravity):
     if rotor is not None:
         for i, b in enumerate(bearings):
             names = ("z",) if b.axial else ("x", "y", "rx", "ry")  # the coordinates the kind acts on
+            if getattr(b, "carries_axial", False):
+                names += ("z",)  # where the rotor has it
             for name in names:
                 bdof[i, _BDOF[name]] = rotor.dof(b.node, name)
             if b.axial and bdof[i, R_.BDOF_Z] < 0:
@@ -239,14 +270,6 @@ def pack_system(rotor, bearings, output_rows, profile, polar_inertia, gravity):
 
 
 _BDOF = {"x": R_.BDOF_X, "y": R_.BDOF_Y, "rx": R_.BDOF_RX, "ry": R_.BDOF_RY, "z": R_.BDOF_Z}
-
-
-def axial_elements(model: SystemModel, rotor) -> list:
-    """The axial bearing objects of a model, then its axial load (if any)."""
-    out = [build_bearing(s) for s in model.axial_bearings]
-    if model.axial_load is not None:
-        out.append(AxialLoad(model.axial_load, rotor.total_mass))
-    return out
 
 
 _STATE_SCALE = {"m": 1e-6, "m/s": 1e-6 * 2 * math.pi * 2000.0, "rad/s": 10.0, "K": 1.0}
