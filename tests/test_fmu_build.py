@@ -157,7 +157,7 @@ def test_fmu_state_rollback_and_serialisation_are_exact(fmus):
 
 
 @pytest.mark.parametrize("name, model", [("FloatingRingBearing", "tc-ffrb"), ("BeamRotor", "tc-ffrb"),
-                                         ("BallBearingSFD", "tc-ball")])
+                                         ("BallBearingSFD", "tc-ball"), ("ThrustBearing", "tc-ffrb")])
 def test_fmu_readme_lists_the_variables_as_built(name, model):
     # the table is generated (turbobearing fmu build --variables NAME --model MODEL); a variable added
     # without it fails here

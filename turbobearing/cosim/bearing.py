@@ -26,7 +26,8 @@ import tomllib
 
 import numpy as np
 
-from turbobearing.bearings.factory import build_bearings
+from turbobearing.bearings.factory import build_bearing, build_bearings
+from turbobearing.bearings import interface as BI
 from turbobearing.bearings.interface import KIN_NAMES, N_KIN, N_KIN_RADIAL
 from turbobearing.bearings.linearisation import journal_coefficients
 from turbobearing.cosim.stepping import advance, max_steps_var
@@ -43,12 +44,21 @@ from turbobearing.system.assembly import pack_system, state_scales
 COEF_NAMES = ("stiffness.xx", "stiffness.xy", "stiffness.yx", "stiffness.yy",
               "damping.xx", "damping.xy", "damping.yx", "damping.yy")
 COEF_UNITS = ("N/m",) * 4 + ("N.s/m",) * 4
-_KIN_UNITS = ("m", "m", "m/s", "m/s", "rad/s", "m", "m", "m/s", "m/s")
+_KIN_UNITS = ("m", "m", "m/s", "m/s", "rad/s", "m", "m", "m/s", "m/s", "m", "m/s", "m", "m/s")
 _KIN_DESC = ("journal displacement x", "journal displacement y", "journal velocity x", "journal velocity y",
              "shaft (journal) speed", "housing displacement x", "housing displacement y",
-             "housing velocity x", "housing velocity y")
+             "housing velocity x", "housing velocity y", "journal (collar) axial displacement z",
+             "journal (collar) axial velocity z", "housing axial displacement z", "housing axial velocity z")
 # journal and speed must come from a rotor; a housing left unconnected is rigid and at rest
-_KIN_REQUIRED = (True, True, True, True, True, False, False, False, False)
+_KIN_REQUIRED = (True, True, True, True, True, False, False, False, False, True, True, False, False)
+RADIAL_INPUTS = tuple(range(N_KIN_RADIAL))
+AXIAL_INPUTS = (BI.KIN_JZ, BI.KIN_JVZ, BI.KIN_OMEGA, BI.KIN_HZ, BI.KIN_HVZ)
+# where each kinematic input goes in the prescribed motion ``ext`` of the bearing packed alone
+_EXT_OF_KIN = {BI.KIN_JX: R.EXT_JX, BI.KIN_JY: R.EXT_JY, BI.KIN_JVX: R.EXT_JVX, BI.KIN_JVY: R.EXT_JVY,
+               BI.KIN_HX: R.EXT_HX, BI.KIN_HY: R.EXT_HY, BI.KIN_HVX: R.EXT_HVX, BI.KIN_HVY: R.EXT_HVY,
+               BI.KIN_JZ: R.EXT_JZ, BI.KIN_JVZ: R.EXT_JVZ, BI.KIN_HZ: R.EXT_HZ, BI.KIN_HVZ: R.EXT_HVZ}
+_MOTION = ((BI.KIN_JX, BI.KIN_JVX), (BI.KIN_JY, BI.KIN_JVY), (BI.KIN_HX, BI.KIN_HVX), (BI.KIN_HY, BI.KIN_HVY),
+           (BI.KIN_JZ, BI.KIN_JVZ), (BI.KIN_HZ, BI.KIN_HVZ))
 
 _FORCE_DESC = {
     "force.x": "force of the bearing on the journal, x", "force.y": "force of the bearing on the journal, y",
@@ -91,10 +101,16 @@ def output_description(name: str) -> str:
 class BearingComponent(Component):
     """Shared adapter of every bearing kind (subclasses: ``kind``, ``fmu_name``, the start descriptions
     ``steady_start`` and ``rest_start``, ``_geometry_check``; the kind's FMU class in ``fmu_src/<kind>.py``
-    names the component); the start state is the bearing's ``start_state`` hook."""
+    names the component); the start state is the bearing's ``start_state`` hook.
+
+    A radial bearing (``[[bearing]]``) takes the journal's and housing's x, y motion and the shaft speed
+    and offers the step-mean force, the linearised coefficients and the interface coupling; an axial one
+    (``table = "axial_bearing"``, ``inputs = AXIAL_INPUTS``) the axial motion z, vz and the shaft speed."""
 
     kind = ""  # model-file bearing kind this component adapts
     fmu_name = ""  # its FMU's class (and file) name
+    table = "bearing"  # the model file's table of its kind
+    inputs = RADIAL_INPUTS  # the KIN entries it takes as inputs
     state_attributes = ("y", "h_int", "kin_eval", "state_ready", "start_kin", "work", "h_if", "work_if", "mean")
     restore_attributes = ("y", "h_int", "h_if", "kin_eval", "mean", "state_ready", "start_kin")
 
@@ -102,53 +118,69 @@ class BearingComponent(Component):
         super().__init__()
         self.source = model_source
         data = tomllib.loads(model_source)
-        self.bearing_index = mp.bearing_index(data, bearing_name, self.kind)
-        if data["bearing"][self.bearing_index].get("kind") != self.kind:
+        self.radial = self.table == "bearing"
+        self.bearing_index = mp.bearing_index(data, bearing_name, self.kind, self.table)
+        if data[self.table][self.bearing_index].get("kind") != self.kind:
             raise TurbobearingError(f"bearing {bearing_name!r} is not of kind {self.kind!r}")
-        self.model_params = mp.with_ranges(mp.bearing_parameters(data, self.bearing_index), model_source)
+        self.model_params = mp.with_ranges(mp.bearing_parameters(data, self.bearing_index, self.table), model_source)
         model = parse_model(model_source, "<embedded model>")
-        spec = model.bearings[self.bearing_index]
-        proto = build_bearings(model)[self.bearing_index]  # names and units of outputs and states only
+        proto = self._build(model)  # names and units of outputs and states only
         for p in self.model_params:
             self.add(Var.parameter(p))
-        self.n_bearings = len(data["bearing"])
+        self.n_bearings = len(data[self.table])
         self.add(Var("bearing.index", "parameter", "1",
-                     "which [[bearing]] of the embedded model file this instance is (0-based; the parameters above "
-                     "are that table's keys); default the first of its kind", float(self.bearing_index), type="Integer",
-                     lo=0, hi=self.n_bearings - 1))
+                     f"which [[{self.table}]] of the embedded model file this instance is (0-based; the parameters "
+                     "above are that table's keys); default the first of its kind", float(self.bearing_index),
+                     type="Integer", lo=0, hi=self.n_bearings - 1))
         self._declare_extra_parameters(model)
         self.add(max_steps_var())
         self.add(Var("solver.rtol", "parameter", "1", "relative tolerance of the bearing's internal integration",
                      1e-4, lo=1e-10, hi=1e-1))
-        self.kin_vrs = np.array([self.add(Var(n, "input", u, d, 0.0, required=r))
-                                 for n, u, d, r in zip(KIN_NAMES[:N_KIN_RADIAL], _KIN_UNITS, _KIN_DESC, _KIN_REQUIRED)])
-        self.if_vrs = np.array([self.add(Var(n, "input", u, d, 0.0))
-                                for n, u, d in zip(IM.NAMES, IM.UNITS, IM.DESCRIPTIONS)])
+        self.inputs = np.array(self.inputs, dtype=np.int64)
+        self.i_speed = int(np.flatnonzero(self.inputs == BI.KIN_OMEGA)[0])
+        names = tuple(KIN_NAMES[i] for i in self.inputs)
+        self.kin_vrs = np.array([self.add(Var(KIN_NAMES[i], "input", _KIN_UNITS[i], _KIN_DESC[i], 0.0,
+                                              required=_KIN_REQUIRED[i])) for i in self.inputs])
+        if self.radial:
+            self.if_vrs = np.array([self.add(Var(n, "input", u, d, 0.0))
+                                    for n, u, d in zip(IM.NAMES, IM.UNITS, IM.DESCRIPTIONS)])
         self.g_out = self.new_group()
         self.g_coef = self.new_group()
         self.g_mean = self.new_group()
-        # before the first step force_mean is the force at the inputs: it depends on them
-        self.mean_vrs = np.array([self.add(Var(f"force_mean.{q}", "output", "N",
-                                               f"mean force on the journal over the last step (impulse / step) with the "
-                                               f"interface signals connected, {q}; otherwise (and before the first step) "
-                                               "the force at the inputs", 0.0, depends_on=KIN_NAMES[:N_KIN_RADIAL], group=self.g_mean))
-                                  for q in "xy"])
+        if self.radial:
+            # before the first step force_mean is the force at the inputs: it depends on them
+            self.mean_vrs = np.array([self.add(Var(f"force_mean.{q}", "output", "N",
+                                                   f"mean force on the journal over the last step (impulse / step) with "
+                                                   f"the interface signals connected, {q}; otherwise (and before the first "
+                                                   "step) the force at the inputs", 0.0, depends_on=names,
+                                                   group=self.g_mean))
+                                      for q in "xy"])
         self.out_vrs = np.array([
-            self.add(Var(n, "output", fmi_unit(u), output_description(n), 0.0, depends_on=KIN_NAMES[:N_KIN_RADIAL],
-                         group=self.g_out))
+            self.add(Var(n, "output", fmi_unit(u), output_description(n), 0.0, depends_on=names, group=self.g_out))
             for n, u in zip(proto.out_names, proto.out_units)])
-        self.coef_vrs = np.array([
-            self.add(Var(n, "output", u, f"linearised journal {n.split('.')[0]} {n.split('.')[1]} (K = -dF/dr, C = -dF/dv)",
-                         0.0, depends_on=KIN_NAMES[:N_KIN_RADIAL], group=self.g_coef))
-            for n, u in zip(COEF_NAMES, COEF_UNITS)])
+        if self.radial:
+            self.coef_vrs = np.array([
+                self.add(Var(n, "output", u, f"linearised journal {n.split('.')[0]} {n.split('.')[1]} (K = -dF/dr, "
+                             "C = -dF/dv)", 0.0, depends_on=names, group=self.g_coef))
+                for n, u in zip(COEF_NAMES, COEF_UNITS)])
         self.finish_declaration()
         self.y = np.zeros(2 + proto.n_states)
         self.h_int = 1e-7
         self.h_if = 1e-7
         self.mean = np.full(2, np.nan)  # no step yet
-        self.kin_eval = np.zeros(N_KIN)  # a radial bearing's inputs fill the first N_KIN_RADIAL; axial ones stay 0
+        self.kin_eval = np.zeros(N_KIN)  # the inputs fill their entries; the others stay 0
         self.state_ready = False
         self.start_kin = None
+
+    def _build(self, model):
+        """The bearing object of this instance's table in ``model``."""
+        return build_bearings(model)[self.bearing_index]
+
+    def _full(self, kin) -> np.ndarray:
+        """The KIN vector of the inputs ``kin`` (the entries not taken as inputs 0)."""
+        k = np.zeros(N_KIN)
+        k[self.inputs] = kin
+        return k
 
     # what init.steady = 1 and 0 start from (the parameter's description)
     steady_start = ""
@@ -173,10 +205,10 @@ class BearingComponent(Component):
         if idx == self.bearing_index:
             return
         data = tomllib.loads(self.source)
-        kind = data["bearing"][idx].get("kind")
+        kind = data[self.table][idx].get("kind")
         if kind != self.kind:
             raise CosimInputError(f"parameter bearing.index = {idx} names a bearing of kind {kind!r}, not {self.kind!r}")
-        params = mp.with_ranges(mp.bearing_parameters(data, idx), self.source)
+        params = mp.with_ranges(mp.bearing_parameters(data, idx, self.table), self.source)
         if [p.name for p in params] != [p.name for p in self.model_params]:
             raise CosimInputError(f"parameter bearing.index = {idx}: that bearing's table has other keys than the "
                                   f"FMU's parameters (those of bearing {self.bearing_index})")
@@ -186,10 +218,10 @@ class BearingComponent(Component):
     def _initialize(self) -> None:
         self._select_bearing()
         values = {p.name: self.v[self.index[p.name]] for p in self.model_params}
-        text = mp.model_text(self.source, self.model_params, values, self.bearing_index)
+        text = mp.model_text(self.source, self.model_params, values, self.bearing_index if self.radial else None)
         model = parse_model(text, "bearing parameters")
         self.model = model
-        self.bearing = build_bearings(model)[self.bearing_index]  # with its model's axial load path (ball bearings)
+        self.bearing = self._build(model)
         b = self.bearing
         profile = SpeedProfile.constant(0.0, 1.0)  # prescribed drive; the speed is set every step
         self.S, soff, ooff = pack_system(None, [b], [], profile, 0.0, model.gravity)
@@ -213,13 +245,17 @@ class BearingComponent(Component):
         self.work = I.new_rosw_work(self.y.size)
         # interface coupling (used when the rotor's interface signals are connected): the bearing on the
         # local journal model, its own integrator step and Jacobian
-        self.jm = IM.JournalModel(b, model.gravity)
-        self.atol_if = self.rtol * self.jm.state_scales()
-        self.work_if = I.new_rosw_work(self.jm.y.size)
+        if self.radial:
+            self.jm = IM.JournalModel(b, model.gravity)
+            self.atol_if = self.rtol * self.jm.state_scales()
+            self.work_if = I.new_rosw_work(self.jm.y.size)
+        else:
+            self.jm = None
+            self.work_if = I.new_rosw_work(0)
         self.mean = np.full(2, np.nan)
         self.state_ready = False
         self.start_kin = None
-        self.kin_eval[:N_KIN_RADIAL] = self.v[self.kin_vrs]
+        self.kin_eval[self.inputs] = self.v[self.kin_vrs]
 
     def _ensure_state(self) -> None:
         # the initial state needs the inputs at the start (shaft speed), which a host sets after leaving
@@ -230,24 +266,25 @@ class BearingComponent(Component):
         kin = self.v[self.kin_vrs]
         if self.start_kin is not None and np.array_equal(kin, self.start_kin):
             return
-        state = self._initial_state(kin)
+        state = self._initial_state(self._full(kin))
         self.y[0] = 0.0
-        self.y[1] = kin[4]
+        self.y[1] = kin[self.i_speed]
         self.y[2:] = state
         self.start_kin = kin.copy()
 
     def _initial_state(self, kin) -> np.ndarray:
-        speed = float(kin[4])
+        """The bearing's start states at the KIN vector ``kin`` of the start."""
+        speed = float(kin[BI.KIN_OMEGA])
         if self.v[self.index["init.steady"]]:
             load = (self.v[self.index["init.load.x"]], self.v[self.index["init.load.y"]])
-            return self.bearing.start_state(load, speed, housing=(kin[5], kin[6]))[0]
+            return self.bearing.start_state(load, speed, housing=(kin[BI.KIN_HX], kin[BI.KIN_HY]))[0]
         return self.bearing.initial_state(speed)
 
     # ------------------------------------------------------------------ outputs
     def _inputs_changed(self) -> None:
         super()._inputs_changed()
         if self.initialized:
-            self.kin_eval[:N_KIN_RADIAL] = self.v[self.kin_vrs]
+            self.kin_eval[self.inputs] = self.v[self.kin_vrs]
 
     def _refresh(self, group: int) -> None:
         self._ensure_state()
@@ -272,23 +309,27 @@ class BearingComponent(Component):
         self.state_ready = True
         kin = self.v[self.kin_vrs]
         self._geometry_check(kin)
-        signals = self.v[self.if_vrs]
-        if signals[IM.I_G:IM.I_G + 4].any():
-            self._step_interface(t, h, kin, signals)
-            return
+        if self.radial:
+            signals = self.v[self.if_vrs]
+            if signals[IM.I_G:IM.I_G + 4].any():
+                self._step_interface(t, h, kin, signals)
+                return
+        full = self._full(kin)
         ext = self.ext
-        ext[0, 0:4] = kin[0:4]
-        ext[0, 4:8] = kin[5:9]
-        ext[0, 8] = t
-        self.scal[R.SC_W0] = kin[4]
-        self.scal[R.SC_W1] = kin[4]
+        for k in self.inputs:
+            if k in _EXT_OF_KIN:
+                ext[0, _EXT_OF_KIN[k]] = full[k]
+        ext[0, R.EXT_T0] = t
+        speed = full[BI.KIN_OMEGA]
+        self.scal[R.SC_W0] = speed
+        self.scal[R.SC_W1] = speed
         y = self.y
-        y[1] = kin[4]
+        y[1] = speed
         self.h_int = advance(y, t, h, self.h_int, self.S, self.atol, self.rtol, self.bout, self.stats, self.work,
                              "bearing", "; the ring may be in hard contact", self.max_steps)
         self.mean[:] = np.nan  # no mean force without the journal model: force_mean is the force
         # kinematics at the end of the step, as the step assumed them (the host may set new ones)
-        self._end_kinematics(kin, h, kin[0] + kin[2] * h, kin[1] + kin[3] * h, kin[2], kin[3])
+        self._end_kinematics(kin, h)
 
     def _step_interface(self, t, h, kin, signals) -> None:
         """The step on the rotor's local journal model (``interface_model``): journal, ring and films
@@ -306,24 +347,28 @@ class BearingComponent(Component):
         self.y[2:] = jm.y[jm.s0:]
         self.y[1] = kin[4]
         self.mean[:] = jm.mean_force(h)
-        self._end_kinematics(kin, h, *jm.journal())
+        self._end_kinematics(kin, h, jm.journal())
 
-    def _end_kinematics(self, kin, h, x, y, vx, vy) -> None:
-        self.kin_eval[:N_KIN_RADIAL] = kin
-        self.kin_eval[0:4] = x, y, vx, vy
-        self.kin_eval[5] = kin[5] + kin[7] * h
-        self.kin_eval[6] = kin[6] + kin[8] * h
+    def _end_kinematics(self, kin, h, journal=None) -> None:
+        """The KIN vector at the end of a step: the positions moved on by their velocities, the journal's
+        (x, y, vx, vy) of the interface step's journal model if given."""
+        k = self._full(kin)
+        for q, v in _MOTION:
+            k[q] += k[v] * h
+        if journal is not None:
+            k[BI.KIN_JX], k[BI.KIN_JY], k[BI.KIN_JVX], k[BI.KIN_JVY] = journal
+        self.kin_eval[:] = k
 
     def _outputs_at(self, kin) -> None:
         """Kernel outputs at the step's inputs (reused if the host already read them), checked finite."""
-        if self.stale[self.g_out] or not np.array_equal(self.kin_eval[:N_KIN_RADIAL], kin):
-            self.kin_eval[:N_KIN_RADIAL] = kin
+        if self.stale[self.g_out] or not np.array_equal(self.kin_eval[self.inputs], kin):
+            self.kin_eval[self.inputs] = kin
             self._refresh(self.g_out)
             self.stale[self.g_out] = False
         if not np.all(np.isfinite(self.out)):
             bad = [n for n, x in zip(self.bearing.out_names, self.out) if not np.isfinite(x)]
             raise TurbobearingError(f"bearing: output {bad[0]} is not finite at the inputs "
-                                    f"{dict(zip(KIN_NAMES, kin.tolist()))}")
+                                    f"{dict(zip((KIN_NAMES[i] for i in self.inputs), kin.tolist()))}")
 
     def _geometry_check(self, kin) -> None:
         """Raise CosimInputError naming the inputs if the kinematics are geometrically impossible."""
@@ -388,5 +433,32 @@ def _static_load(model, index) -> tuple[float, float]:
         return (0.0, 0.0)
 
 
+class ThrustComponent(BearingComponent):
+    """Fixed-geometry hydrodynamic thrust bearing (``[[axial_bearing]] kind = "thrust"``): collar axial
+    position and velocity and shaft speed in; axial force, friction torque and both faces' films out; the
+    face temperatures integrated inside."""
+
+    kind = "thrust"
+    fmu_name = "ThrustBearing"
+    table = "axial_bearing"
+    inputs = AXIAL_INPUTS
+    steady_start = ""
+    rest_start = "faces at the supply temperature"
+
+    def _build(self, model):
+        return build_bearing(model.axial_bearings[self.bearing_index])
+
+    def _declare_extra_parameters(self, model) -> None:
+        self.add(Var("init.steady", "parameter", "1",
+                     "1: start with the face temperatures in equilibrium at the initial collar position and shaft "
+                     f"speed; 0: {self.rest_start}", 1.0, type="Integer", lo=0, hi=1))
+
+    def _initial_state(self, kin) -> np.ndarray:
+        speed = float(kin[BI.KIN_OMEGA])
+        if self.v[self.index["init.steady"]]:
+            return self.bearing.axial_start_state(float(kin[BI.KIN_JZ] - kin[BI.KIN_HZ]), speed)
+        return self.bearing.initial_state(speed)
+
+
 #: bearing kind -> component: the one table the FMU names, the builder's list and the master's come from
-BEARING_COMPONENTS = {c.kind: c for c in (FloatingRingComponent, BallSFDComponent)}
+BEARING_COMPONENTS = {c.kind: c for c in (FloatingRingComponent, BallSFDComponent, ThrustComponent)}

@@ -9,7 +9,8 @@ it is the monolithic run.
 
 Variables: parameters are the rotor component's (``rotor.*``, ``body[i].*``, ``operation.*``, ...) plus
 each bearing's, prefixed with its name (``turbine.inner.clearance_um``); inputs ``<bearing>.housing.x``,
-``.y``, ``.vx``, ``.vy`` (linear in time over a step, like a bearing component's); outputs are the
+``.y``, ``.vx``, ``.vy`` (linear in time over a step, like a bearing component's) and, for a model with an
+``[axial_load]``, ``axial_load.force`` (held over a step, added to it); outputs are the
 channels of the monolithic results file: ``shaft.set_speed``, ``shaft.speed``, ``shaft.angle``,
 ``<point>.x`` … ``.vy``, ``<bearing>.journal.x`` … ``.vy`` and ``<bearing>.<output>`` for every bearing
 output (``turbine.housing_force.x``, ``compressor.ring.speed``, …).
@@ -88,6 +89,11 @@ class TurbochargerComponent(Component):
         self.housing_vrs = [np.array([self.add(Var(f"{b.name}.housing.{q}", "input", u,
                                                    f"{b.name} housing {d} (unconnected: rigid, at rest)", 0.0))
                                       for q, u, d in _HOUSING]) for b in model.bearings]
+        self.vr_axial_load = None
+        if model.axial_load is not None:  # a host's thrust (e.g. from compressor and turbine maps) on top
+            self.vr_axial_load = self.add(Var("axial_load.force", "input", "N",
+                                              "axial force on the rotor (+z) added to the model's [axial_load], held "
+                                              "over the step", 0.0))
         system = AssembledSystem(model)
         init = self._initial_row(system)
         self.out_vrs = np.array([self.add(Var(output_name(ch), "output", fmi_unit(u), _description(ch), x))
@@ -124,6 +130,12 @@ class TurbochargerComponent(Component):
         self.stats = I.new_stats()
         self.h_int = 1e-6
         self.work = I.new_rosw_work(self.y.size)
+        self.load_params = None
+        if self.vr_axial_load is not None:
+            from turbobearing.bearings.axial_load import AxialLoad
+
+            i = next(i for i, b in enumerate(self.system.bearings) if isinstance(b, AxialLoad))
+            self.load_params = self.system.params_slice(i)
         self._outputs(self.time)
 
     def _outputs(self, t: float) -> None:
@@ -135,6 +147,10 @@ class TurbochargerComponent(Component):
         for b, vrs in enumerate(self.housing_vrs):
             ext[b, 4:8] = self.v[vrs]
             ext[b, 8] = t
+        if self.load_params is not None:
+            from turbobearing.bearings.axial_load import P_INPUT
+
+            self.load_params[P_INPUT] = self.v[self.vr_axial_load]
         self.h_int = advance(self.y, t, h, self.h_int, self.system.S, self.atol, self.rtol, self.bout, self.stats,
                              self.work, "turbocharger", "; a bearing may be in hard contact", self.max_steps)
         self._outputs(t + h)

@@ -389,8 +389,8 @@ def fmus_for(model) -> list[str]:
     """The FMUs a parsed MODEL needs: the bearing FMU of each bearing kind it has, the rotor, the whole system."""
     from turbobearing.cosim.bearing import BEARING_COMPONENTS
 
-    kinds = {b.kind for b in model.bearings}
-    return [c.fmu_name for k, c in BEARING_COMPONENTS.items() if k in kinds] + ["BeamRotor", "TurbochargerSystem"]
+    kinds = {"bearing": {b.kind for b in model.bearings}, "axial_bearing": {s.kind for s in model.axial_bearings}}
+    return [c.fmu_name for k, c in BEARING_COMPONENTS.items() if k in kinds[c.table]] + ["BeamRotor", "TurbochargerSystem"]
 
 
 def build_all(out, model="tc-ffrb", only=None, check=True, keep_stage=False) -> list[Path]:
