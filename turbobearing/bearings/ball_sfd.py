@@ -507,7 +507,8 @@ class BallSFDBearing(Bearing):
         damper = spec.damper
         prm_d, ws_d = _pack_film(damper, damper.model, "outer", None)
         head[[P_DD, P_DL, P_DC]] = damper.diameter, damper.length, damper.clearance
-        head[[P_DMU, P_PS, P_DMODEL]] = float(spec.oil.dynamic_viscosity(spec.supply_temperature)), spec.supply_pressure, FILM_MODEL_IDS[damper.model]
+        head[[P_DMU, P_PS, P_DMODEL]] = (float(spec.oil.dynamic_viscosity(spec.supply_temperature)) if damper.viscosity is None
+                                          else damper.viscosity), spec.supply_pressure, FILM_MODEL_IDS[damper.model]
         head[[P_DOFF, P_DLEN]] = N_HEAD, prm_d.size
         # the damper film's axial shear on the centred cartridge, μ π D L / c (Couette)
         head[P_AXDRAG] = head[P_DMU] * math.pi * damper.diameter * damper.length / damper.clearance

@@ -16,6 +16,7 @@ from turbobearing.lubricant import T_MAX_C, T_MIN_C, Oil
 from turbobearing.units import ZERO_CELSIUS
 
 FILM_MODELS = ("short", "database", "reynolds")
+VISCOSITY_MAX = 10.0  # Pa s, largest fixed film viscosity accepted (an SAE 40 oil near 0 °C)
 CAVITATION_MODELS = ("reynolds", "jfo", "none")  # "none": full (2π) film, short-bearing model only
 
 
@@ -46,6 +47,9 @@ class FilmSpec:
     roughness_outer: float = 0.2e-6  # m, Ra of the bore
     circumferential_groove_width: float = 0.0  # m, a central supply groove in the bore (0 = none)
     axial_grooves: tuple[AxialGroove, ...] = ()
+    # Pa s, a dynamic viscosity held fixed (isothermal studies, published models that give eta); None: the
+    # oil's viscosity law at the film temperature. The film temperature still follows its heat balance.
+    viscosity: float | None = None
 
     def check(self, where: str) -> None:
         check_range(f"{where}.diameter", self.diameter, 0.0, lo_inclusive=False, scale=1e-3, unit=" mm")
@@ -63,6 +67,9 @@ class FilmSpec:
         check_range(f"{where}.roughness_inner", self.roughness_inner, 0.0, scale=1e-6, unit=" µm")
         check_range(f"{where}.roughness_outer", self.roughness_outer, 0.0, scale=1e-6, unit=" µm")
         check_range(f"{where}.circumferential_groove_width", self.circumferential_groove_width, 0.0, 0.5 * self.length, scale=1e-3, unit=" mm")
+        if self.viscosity is not None:
+            check_range(f"{where}.viscosity", self.viscosity, 0.0, VISCOSITY_MAX, lo_inclusive=False, scale=1e-3,
+                        unit=" mPa·s")
         starts = []
         for i, g in enumerate(self.axial_grooves):
             check_range(f"{where}.axial_groove[{i}].arc", g.arc, 0.0, 2 * math.pi, lo_inclusive=False, scale=math.pi / 180, unit="°")
@@ -89,7 +96,7 @@ class FeedHoles:
 
 
 @dataclass(frozen=True)
-class SpeedTable:
+class TemperatureTable:
     """A temperature (K) given over shaft speed (rad/s): linear between the points, the end values held
     beyond them (seed 003 Table 3 gives two speeds)."""
 
@@ -109,14 +116,14 @@ class SpeedTable:
             check_range(f"{name}.C[{i}]", v - ZERO_CELSIUS, lo_c, hi_c, unit=" °C")
 
 
-Temperature = float | SpeedTable | None  # K, K over speed, or not given
+Temperature = float | TemperatureTable | None  # K, K over speed, or not given
 
 
 def temperature_at(t: Temperature, speed: float) -> float | None:
     """A given temperature (K) at shaft ``speed`` (rad/s); None when not given."""
     if t is None:
         return None
-    return t(speed) if isinstance(t, SpeedTable) else float(t)
+    return t(speed) if isinstance(t, TemperatureTable) else float(t)
 
 
 # Solid parts may be hotter than the oil can be (a turbine-side housing); oil temperatures are held to
@@ -129,7 +136,7 @@ OIL_RANGE_C = (T_MIN_C, T_MAX_C)
 class ThermalSpec:
     """Temperatures of the parts, their expansion coefficients (1/K) and the heat-path data.
 
-    Each temperature is a number (K), a ``SpeedTable`` over shaft speed or None. ``shaft`` and ``housing``
+    Each temperature is a number (K), a ``TemperatureTable`` over shaft speed or None. ``shaft`` and ``housing``
     given are boundary temperatures (seed 003 Table 3); omitted, the part is a lumped node whose only
     heat path is its film (an adiabatic wall at that film's temperature). ``inner_film`` / ``outer_film``
     given are prescribed (seed 003's method); omitted, they follow from the heat balance of
@@ -140,9 +147,12 @@ class ThermalSpec:
     coefficient h = Nu k / (2 c), 7.54 for laminar flow between isothermal parallel plates (Shah & London
     1978); ``ring_conductivity`` (W/(m K)) the ring's radial conduction (leaded tin bronze ~50);
     ``shaft_conductance`` / ``housing_conductance`` (W/K), when given, replace the film-to-journal /
-    film-to-housing conductance h A of the correlation. ``time_constant`` is the lag of the film
-    temperatures in time simulation (heat capacity of the ring and nearby solids over their conductance:
-    tenths of a second for a 6 g ring and a few W/K).
+    film-to-housing conductance h A of the correlation. ``shaft_conductivity`` (W/(m K)), when given, makes
+    the journal surface a node between the film and the shaft: ``shaft_path_conductance`` (W/K) is the
+    shaft's axial conduction from the journal to where ``shaft`` holds (the loader derives it from a beam
+    rotor's elements); None: the journal is at the shaft temperature. ``time_constant`` is the lag of the
+    film temperatures in time simulation (heat capacity of the ring and nearby solids over their
+    conductance: tenths of a second for a 6 g ring and a few W/K).
     """
 
     shaft: Temperature = None
@@ -157,6 +167,8 @@ class ThermalSpec:
     ring_conductivity: float = 50.0  # W/(m K)
     shaft_conductance: float | None = None  # W/K
     housing_conductance: float | None = None  # W/K
+    shaft_conductivity: float | None = None  # W/(m K)
+    shaft_path_conductance: float | None = None  # W/K
     time_constant: float = 0.2  # s
 
     def check(self, where: str) -> None:
@@ -164,14 +176,17 @@ class ThermalSpec:
                                   ("inner_film", self.inner_film, OIL_RANGE_C),
                                   ("outer_film", self.outer_film, OIL_RANGE_C)):
             key = f"{where} thermal.{name}_C"
-            if isinstance(t, SpeedTable):
+            if isinstance(t, TemperatureTable):
                 t.check(key, lo, hi)
             elif t is not None:
                 check_range(key, t - ZERO_CELSIUS, lo, hi, unit=" °C")
         check_range(f"{where} thermal.film_nusselt", self.film_nusselt, 0.0)
         check_range(f"{where} thermal.ring_conductivity_W_per_mK", self.ring_conductivity, 0.0, unit=" W/(m K)")
+        if self.shaft_conductivity is not None:
+            check_range(f"{where} thermal.shaft_conductivity_W_per_mK", self.shaft_conductivity, 0.0, unit=" W/(m K)")
         for name, g in (("shaft_conductance_W_per_K", self.shaft_conductance),
-                        ("housing_conductance_W_per_K", self.housing_conductance)):
+                        ("housing_conductance_W_per_K", self.housing_conductance),
+                        ("shaft_path_conductance", self.shaft_path_conductance)):
             if g is not None:
                 check_range(f"{where} thermal.{name}", g, 0.0, unit=" W/K")
         check_range(f"{where} thermal.time_constant", self.time_constant, 0.0, lo_inclusive=False, unit=" s")

@@ -6,11 +6,13 @@ The format is documented in docs/model-files.md; every key is read here and nowh
 from __future__ import annotations
 
 import tomllib
+from dataclasses import replace
 from importlib import resources
 from pathlib import Path
 
 import numpy as np
 
+from turbobearing.bearings.ffrb_thermal import shaft_path_conductance
 from turbobearing.bearings.specs import (
     BallSFDSpec,
     CAVITATION_MODELS,
@@ -23,8 +25,9 @@ from turbobearing.bearings.specs import (
     OIL_RANGE_C,
     PART_RANGE_C,
     LinearCoefficients,
-    SpeedTable,
+    TemperatureTable,
     ThermalSpec,
+    VISCOSITY_MAX,
 )
 from turbobearing.errors import ModelFileError, ParameterError
 from turbobearing.lubricant import SAE_GRADES, Oil
@@ -41,7 +44,7 @@ from turbobearing.rotor.components import (
     Spring,
 )
 from turbobearing.speed_profile import SpeedProfile
-from turbobearing.units import DEG, G_MM, G_MM2, GPA, MM, MPA, RPM, UM, celsius_to_kelvin
+from turbobearing.units import DEG, G_MM, G_MM2, GPA, MM, MPA, MPAS, RPM, UM, celsius_to_kelvin
 
 BUILTIN_PACKAGE = "turbobearing.model.builtin"
 
@@ -97,7 +100,7 @@ def _parse(top: Table, text: str, origin: str) -> SystemModel:
     rotor_t.finish()
     n_nodes = rotor.n_nodes
 
-    bearings = tuple(_bearing(t, n_nodes) for t in top.tables("bearing"))
+    bearings = tuple(_with_shaft_path(_bearing(t, n_nodes), rotor) for t in top.tables("bearing"))
     names = [b.name for b in bearings]
     for b in bearings:
         if names.count(b.name) > 1:
@@ -251,6 +254,19 @@ def _bearing(t: Table, n_nodes: int):
     return b
 
 
+def _with_shaft_path(b, rotor):
+    """A floating-ring bearing with ``shaft_conductivity_W_per_mK`` on a beam rotor gets the shaft's axial
+    conduction from its journal to the nearer rotor end (ffrb_thermal: the journal surface floats between
+    film and shaft temperature)."""
+    if not isinstance(b, FloatingRingSpec) or b.thermal.shaft_conductivity is None:
+        return b
+    if not isinstance(rotor, BeamRotorSpec):
+        raise ParameterError(f"bearing {b.name!r} thermal.shaft_conductivity_W_per_mK needs a beam rotor "
+                             "([rotor] kind = \"beam\"): the shaft's conduction comes from its elements")
+    g = shaft_path_conductance(rotor.elements, b.node, b.thermal.shaft_conductivity)
+    return replace(b, thermal=replace(b.thermal, shaft_path_conductance=g))
+
+
 def _oil(t: Table) -> Oil:
     if t.has("oil") and isinstance(t.data["oil"], dict):
         o = t.table("oil")
@@ -284,6 +300,7 @@ def _film(t: Table) -> FilmSpec:
         roughness_outer=t.nonnegative("roughness_outer_um", 0.2) * UM,
         circumferential_groove_width=t.nonnegative("circumferential_groove_mm", 0.0) * MM,
         axial_grooves=tuple(grooves),
+        viscosity=_scaled(t.number("viscosity_mPas", None, lo=0.0, hi=VISCOSITY_MAX / MPAS, lo_inclusive=False), MPAS),
     )
     t.finish()
     return f
@@ -300,7 +317,7 @@ def _temperature(t: Table, key: str, lo: float, hi: float):
             raise t.error(key, f"needs speed_rpm and C of the same length >= 1 (got {len(speeds)} and {len(values)})")
         if any(b <= a for a, b in zip(speeds, speeds[1:])):
             raise t.error(f"{key}.speed_rpm", f"= {speeds} must be strictly increasing")
-        return SpeedTable(tuple(v * RPM for v in speeds), tuple(celsius_to_kelvin(v) for v in values))
+        return TemperatureTable(tuple(v * RPM for v in speeds), tuple(celsius_to_kelvin(v) for v in values))
     v = t.number(key, None, lo=lo, hi=hi)
     return None if v is None else celsius_to_kelvin(v)
 
@@ -347,6 +364,7 @@ def _floating_ring(t: Table, name: str, node: int) -> FloatingRingSpec:
             ring_conductivity=th.nonnegative("ring_conductivity_W_per_mK", d.ring_conductivity),
             shaft_conductance=th.nonnegative("shaft_conductance_W_per_K", None),
             housing_conductance=th.nonnegative("housing_conductance_W_per_K", None),
+            shaft_conductivity=th.nonnegative("shaft_conductivity_W_per_mK", None),
             time_constant=th.positive("time_constant_s", d.time_constant),
         )
         th.finish()
