@@ -189,6 +189,16 @@ def format_summary(s: dict) -> str:
         tc = s.get("max_temperature_C", {}).get(b, {})
         pl = s.get("mean_power_loss_W", {}).get(b, {})
         rr = s.get("ring_speed_ratio_range", {}).get(b)
+        lam = s.get("min_lambda", {}).get(b)
+        if lam:  # a ball bearing: its races' Hertz pressure, EHL film, Λ and slide-to-roll ratio
+            pm = s.get("max_p_max_MPa", {}).get(b, {})
+            srr = s.get("max_srr", {}).get(b, {})
+            gpa = {k: None if v is None else 1e-3 * v for k, v in pm.items()}
+            lines.append(f"  bearing {b}: Hertz p_max max {r(gpa.get('inner'))}/{r(gpa.get('outer'))} GPa, "
+                         f"h_min min {r(hm.get('inner'))}/{r(hm.get('outer'))} µm, Λ min {r(lam.get('inner'))}/"
+                         f"{r(lam.get('outer'))}, SRR max {r(srr.get('inner'))}/{r(srr.get('outer'))} (inner/outer race), "
+                         f"power loss {r(pl.get('total'))} W")
+            continue
         lines.append(f"  bearing {b}: eps max {r(eps.get('inner'))}/{r(eps.get('outer'))}, h_min min {r(hm.get('inner'))}/{r(hm.get('outer'))} µm, "
                      f"T max {r(tc.get('inner'), '{:.1f}')}/{r(tc.get('outer'), '{:.1f}')} °C (inner/outer), "
                      f"power loss {r(pl.get('total'))} W"
