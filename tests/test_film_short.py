@@ -10,7 +10,7 @@ from turbobearing.errors import ParameterError
 from turbobearing.film import outputs as o
 from turbobearing.film.call import call_film
 from turbobearing.film.contact import f52, f52_closed_form, f52_exact, pack_contact
-from turbobearing.film.short import pack_short, short_film
+from turbobearing.film.short import CAVITATION_ONSET, pack_short, short_film
 
 D, L, C, MU = 0.02, 0.005, 20e-6, 0.01
 R = D / 2
@@ -122,6 +122,74 @@ def test_half_frequency_whirl_carries_no_wedge_load():
     assert r["OMEGA_E"] == pytest.approx(0.0, abs=1e-9)
 
 
+def pi_film_squeeze(eps, eps_dot):
+    """Radial force of a pure squeeze pi-film (no rotation) by quadrature of its positive pressure."""
+    return comp_radial(lambda ph: max(-eps_dot * math.cos(ph), 0.0), eps)
+
+
+def comp_radial(g, eps):
+    return quad(lambda ph: 6 * MU / (C**2 * (1 + eps * math.cos(ph)) ** 3) * L**3 / 6 * R * g(ph) * math.cos(ph),
+                0, 2 * math.pi, points=[math.pi / 2, 1.5 * math.pi], limit=400)[0]
+
+
+@pytest.mark.parametrize("eps", [0.6, 0.97])
+def test_cavitation_onset_smooths_the_squeeze_force_at_rest(eps):
+    """A journal squeezing its film without rotation: the pi-film's damping jumps at eps_dot = 0 (approach
+    against separation: 16 times at eps 0.6, 38 000 at 0.97). Slowly driven, the film holds tension: its
+    damping at rest is the full film's closed form mu R L^3 pi (1 + 2 eps^2) / (c^3 (1 - eps^2)^2.5), the
+    force's slope is continuous through rest, and driven faster than 6.3 omega_c it is the pi-film's
+    (quadrature of the positive pressure) to rounding."""
+    d = eps * CAVITATION_ONSET  # eps_dot scale of the onset (1/s)
+    full = MU * R * L**3 / C**3 * math.pi * (1 + 2 * eps**2) / (1 - eps**2) ** 2.5
+    f = lambda edot: run(eps * C, 0.0, edot * C, 0.0)["FX"]  # noqa: E731
+    h = 1e-6 * d
+    assert -(f(h) - f(-h)) / (2 * h * C) == pytest.approx(full, rel=1e-6)
+    # slope of the force across the onset: no jump between neighbouring points (the sharp film jumps by
+    # its approach/separation ratio at 0)
+    x = np.linspace(-4 * d, 4 * d, 161)
+    slope = np.diff([f(v) for v in x]) / np.diff(x)
+    assert np.abs(np.diff(slope)).max() < 0.1 * np.abs(slope).max()
+    sharp = pack_short(cavitation_onset=0.0)
+    assert abs(run(eps * C, 0.0, h * C, 0.0, prm=sharp)["FX"] - run(eps * C, 0.0, -h * C, 0.0, prm=sharp)["FX"]) > 0
+    for edot in (7 * d, -7 * d):
+        assert f(edot) == pytest.approx(pi_film_squeeze(eps, edot), rel=1e-8)
+        assert f(edot) == run(eps * C, 0.0, edot * C, 0.0, prm=sharp)["FX"]
+        assert run(eps * C, 0.0, edot * C, 0.0)["CAV_FRAC"] == 0.5
+
+
+def test_cavitation_onset_leaves_normal_speeds_exact():
+    """Wherever the surfaces turn (rms) or the film is driven (omega_e/2 for the wedge, eps_dot/eps for
+    the squeeze) faster than 6.3 omega_c the film is the sharp Guembel pi-film bit for bit: steady and
+    whirling journals up to 30 000 rpm, squeezing at any rate, whirl orbits at the film's mean speed
+    included; slower it blends smoothly towards the full film."""
+    rng = np.random.default_rng(7)
+    sharp = pack_short(cavitation_onset=0.0)
+    n_exact = n_kink = 0
+    for _ in range(400):
+        eps = rng.uniform(0.01, 0.98)
+        psi = rng.uniform(0, 2 * math.pi)
+        w_in, w_out = np.array([rng.uniform(-3000.0, 3000.0), rng.uniform(-500.0, 500.0)]) * 10.0 ** rng.uniform(-3, 0)
+        vr, vt = rng.normal(0.0, 0.05, 2) * 10.0 ** rng.uniform(-6, 0)
+        if rng.uniform() < 0.2:  # whirl at the film's mean speed: no wedge
+            vt = 0.5 * (w_in + w_out) * eps * C
+        ex, ey = eps * C * math.cos(psi), eps * C * math.sin(psi)
+        vex, vey = vr * math.cos(psi) - vt * math.sin(psi), vr * math.sin(psi) + vt * math.cos(psi)
+        a = 0.5 * (w_in + w_out) - vt / (eps * C)  # omega_e / 2
+        rate = math.sqrt(a * a + (vr / (eps * C)) ** 2 + 0.5 * (w_in**2 + w_out**2))
+        got, ref = run(ex, ey, vex, vey, w_in, w_out), run(ex, ey, vex, vey, w_in, w_out, prm=sharp)
+        if rate >= 6.33 * CAVITATION_ONSET:
+            assert all(got[k] == ref[k] for k in got), (eps, rate)
+            n_exact += 1
+            n_kink += math.hypot(a, vr / (eps * C)) < CAVITATION_ONSET  # on the pi-film's kink, yet exact
+        else:  # the blend: the positive half (p_max, side flow) unchanged, forces between pi and 2 pi film
+            full = run(ex, ey, vex, vey, w_in, w_out, prm=pack_short(full_film=True))
+            wt = math.exp(-(rate / CAVITATION_ONSET) ** 2)
+            assert got["P_MAX"] == ref["P_MAX"] and got["Q_SIDE"] == ref["Q_SIDE"]
+            for k in ("FX", "FY", "T_INNER", "T_OUTER"):
+                assert got[k] == pytest.approx((1 - wt) * ref[k] + wt * full[k], rel=1e-9, abs=1e-12 * abs(full[k]))
+    assert n_exact > 200 and n_kink > 10 and n_exact < 390, (n_exact, n_kink)  # both branches seen
+
+
 def test_friction_petroff_limit_and_power():
     w = 1500.0
     r = run(1e-9 * C, 0.0, w_in=w)
@@ -180,6 +248,8 @@ def test_bad_parameters_are_named():
         pack_short(eps_max=1.0)
     with pytest.raises(ParameterError, match="cav_shear"):
         pack_short(cav_shear=1.5)
+    with pytest.raises(ParameterError, match="cavitation_onset"):
+        pack_short(cavitation_onset=-1.0)
     with pytest.raises(ParameterError, match="radial clearance"):
         call_film(short_film, pack_short(), WS, 0.0, 0.0, D=D, L=L, c=0.0, mu=MU)
     with pytest.raises(ParameterError, match="viscosity"):

@@ -97,20 +97,48 @@ def test_rest_needs_roughness():
         s.initial_state()
 
 
-@pytest.mark.parametrize("rpm", [0.0, 1e-6])
+def test_creeping_start_carries_its_load_at_its_own_velocities():
+    """At 20 rpm the inner film's wedge pressure carries part of the load at the resting position (it put
+    52.5 N on a 14.76 N journal in the t = 0 sample): the start moves the journal sideways to where contact
+    and film together carry the load, so every acceleration of the rotor and of the rings is zero."""
+    m = load_model("jeffcott-heavy")
+    s = AssembledSystem(m, profile=SpeedProfile.runup(20 * RPM, 6000 * RPM, 0.5))
+    load = s.static_loads()[0]
+    b = s.bearings[0]
+    st, jour = b.start_state(load, 20 * RPM)
+    _, out = b.evaluate(st, kinematics((jour[0], jour[1], 0.0, 0.0), 20 * RPM))
+    assert out[OUT_FX] == pytest.approx(-load[0], abs=1e-8) and out[OUT_FY] == pytest.approx(-load[1], rel=1e-9)
+    o = b.outputs_dict(out)
+    assert o["inner.contact"] == 1.0 and o["ring.speed"] == 0.0
+    assert abs(math.atan2(jour[0] - st[0], -(jour[1] - st[1]))) > math.radians(10)  # pushed sideways by the wedge
+    from turbobearing.system.rhs import rhs
+
+    y = s.initial_state()
+    dy = np.zeros_like(y)
+    rhs(0.0, y, s.S, dy, np.zeros(s.bout_size))
+    n = s.n
+    assert np.abs(dy[n:2 * n]).max() < 1e-4 * m.gravity
+    for i in range(len(s.bearings)):
+        ring = dy[s.state_slice(i)][2:4]  # ring accelerations
+        assert np.abs(ring).max() < 1e-4 * m.gravity
+
+
+@pytest.mark.parametrize("rpm", [0.0, 1e-6, 20.0])
 def test_runup_from_rest_or_crawl(rpm):
-    """From rest and from a crawling shaft the run-up starts balanced on the asperities and runs: the
-    recorded forces stay near the load (14.8 N; medians over the first 2 ms 14.52–14.81 N, a short
-    transient in the left ring's outer film reaches 70.5 N at 0.8 ms from 1e-6 rpm, measured after the
-    heat paths and fed lands: 44 N before), the ring is dragged along by the journal."""
+    """From rest and from a crawling shaft the run-up starts balanced on the asperities and runs in the
+    steps of full films: 2 ms took 12 steps (before the π-films' cavitation onset: 179 889 from rest,
+    3 778 from 20 rpm; full films 12). The recorded forces stay at the load (14.76 N on the journals):
+    measured 14.764 N at t = 0, medians 14.767–14.781 N, at most 14.845 N (the π films' switch gave
+    52.5 N at t = 0 from 20 rpm and a 70.5 N transient in the left ring's outer film from 1e-6 rpm);
+    the ring is dragged along by the journal."""
     s = AssembledSystem(load_model("jeffcott-heavy"), profile=SpeedProfile.runup(rpm * RPM, 6000 * RPM, 0.5))
     r = simulate(s, 0.002, sample_rate=20000.0)
-    assert r.stats["complete"]
+    assert r.stats["complete"] and r.stats["steps"] < 40
     w_ring = r["bearings/left/ring.speed"]
     assert np.all(np.isfinite(w_ring)) and w_ring[-1] > 0.0
     for b in ("left", "right"):
         for q in ("force", "housing_force"):
             f = np.hypot(r[f"bearings/{b}/{q}.x"], r[f"bearings/{b}/{q}.y"])
-            load = 14.76 if q == "force" else 14.82  # half the rotor's weight (+ the ring's)
-            assert f[0] == pytest.approx(load, rel=0.01), (b, q, f[0])  # the start is balanced
-            assert np.median(f) == pytest.approx(load, rel=0.03) and f.max() < 6 * load, (b, q, np.median(f), f.max())
+            load = 14.764 if q == "force" else 14.821  # half the rotor's weight (+ the ring's)
+            assert f[0] == pytest.approx(load, rel=1e-4), (b, q, f[0])  # the start is balanced
+            assert np.median(f) == pytest.approx(load, rel=0.003) and f.max() < 1.01 * load, (b, q, np.median(f), f.max())

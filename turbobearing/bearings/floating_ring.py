@@ -393,10 +393,11 @@ class FloatingRingBearing(Bearing):
                     return ss.state, ss.journal
                 except TurbobearingError:
                     # creeping shaft: where no steady point is found the bearing starts resting on its
-                    # asperities and the first milliseconds of the run settle it
+                    # asperities, balanced with the films' wedge forces
                     if rest is None:
                         raise
-            return rest
+            w = np.array([float(load[0]), float(load[1])])
+            return _balanced_at_speed(self, *rest, w, speed, (float(housing[0]), float(housing[1])), self.workspace())
         return rest_state(self, load, housing)
 
     def _resting(self, rest, load, speed, housing, share=0.01):
@@ -531,11 +532,16 @@ def _from_unit_disc(x, y):
     return x * s, y * s
 
 
-def rest_state(bearing: FloatingRingBearing, load, housing=(0.0, 0.0)):
+def rest_state(bearing: FloatingRingBearing, load, housing=(0.0, 0.0), speed=0.0):
     """Journal and ring at rest, each resting on its film's asperities (Greenwood–Tripp contact): the
     journal sinks into the inner film along the ``load`` (N, the force the rotor puts on the journal)
     until the contact carries it, the ring into the outer film until it carries the load and the ring's
     weight. Ring not spinning, films at their start temperatures. Returns ``(states, journal (x, y))``.
+
+    At a creeping shaft ``speed`` (rad/s) the inner film's wedge pressure carries part of the load and
+    pushes the journal sideways: journal and ring are then placed where contact and film together balance
+    the load and the ring's weight (ring at rest), so that the start carries exactly its load (at 20 rpm
+    the resting position alone put 52.5 N on a 14.8 N journal at t = 0).
 
     A film without roughness has no contact model and cannot carry a load at rest (no hydrodynamic
     pressure without motion): that is an error naming the roughness keys."""
@@ -591,7 +597,40 @@ def rest_state(bearing: FloatingRingBearing, load, housing=(0.0, 0.0)):
     e_o, d_o = sink("outer", ring_load, e_i, d_i)
     state[S_X], state[S_Y] = hx + e_o * c_o * d_o[0], hy + e_o * c_o * d_o[1]
     state[S_W] = 0.0
-    return state, (state[S_X] + e_i * c_i * d_i[0], state[S_Y] + e_i * c_i * d_i[1])
+    jour = (state[S_X] + e_i * c_i * d_i[0], state[S_Y] + e_i * c_i * d_i[1])
+    if speed != 0.0:
+        state, jour = _balanced_at_speed(bearing, state, jour, w, speed, (hx, hy), ws)
+    return state, jour
+
+
+def _balanced_at_speed(bearing, state, jour, load, speed, housing, ws):
+    """The journal moved from its rest position to where its asperity contact and the inner film's wedge
+    pressure at shaft ``speed`` together carry ``load``: Newton on its eccentricity and angle in the (not
+    turning) ring. The ring stays: it still carries the load and its weight, and its outer film, with
+    neither surface turning, has no wedge."""
+    from scipy.optimize import root
+
+    _, c_i, _, _ = bearing.operating_geometry(state[S_TI], state[S_TO])
+    scale = max(math.hypot(*load), 1e-9)
+    hk = (housing[0], housing[1], 0.0, 0.0)
+
+    def place(u):
+        return state[S_X] + u[0] * c_i * math.cos(u[1]), state[S_Y] + u[0] * c_i * math.sin(u[1])
+
+    def residual(u):
+        j = place(u)
+        _, out = bearing.evaluate(state, kinematics((j[0], j[1], 0.0, 0.0), speed, hk), ws)
+        return np.array([out[OUT_FX] + load[0], out[OUT_FY] + load[1]]) / scale
+
+    u0 = np.array([math.hypot(jour[0] - state[S_X], jour[1] - state[S_Y]) / c_i,
+                   math.atan2(jour[1] - state[S_Y], jour[0] - state[S_X])])
+    sol = root(residual, u0, method="hybr", tol=1e-13)
+    r = np.abs(residual(sol.x)).max() if np.all(np.isfinite(sol.x)) else np.inf
+    if not r < 1e-9:
+        raise TurbobearingError(
+            f"bearing {bearing.name!r}: no resting journal position carries the load at {speed * 30 / math.pi:.3g} rpm "
+            f"(largest scaled residual {r:.2e})")
+    return state, place(sol.x)
 
 
 class SteadyState:

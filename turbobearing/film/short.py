@@ -14,6 +14,23 @@ forms lose digits to cancellation.  The classical Ocvirk results (steady load, p
 recovered exactly: F_r = -mu R w L^3 eps^2 / (c^2 (1-eps^2)^2), F_t = pi mu R w L^3 eps /
 (4 c^2 (1-eps^2)^1.5).
 
+Cavitation onset at creeping speeds: Gümbel's condition makes the force a non-smooth function of (a, b)
+at a = b = 0 (full squeeze damping approaching, almost none separating: 16 times less at ε = 0.5, 38 000
+at 0.97). A whirling film passes through that point; a film whose surfaces creep sits on it, the wedge
+too weak to move it off, and a W-method's steps collapse to nanoseconds there (issue 13). Where the
+surfaces creep the π-film therefore keeps the negative half of the full-film pressure with the weight
+
+    w = exp(−x²),   x² = [ (a² + b²)/ε² + (w_in² + w_out²)/2 ] / ω_c²,
+
+p = p⁺ − w p⁻: forces, shear and cavitated fraction are the blend (1 − w) π-film + w 2π-film (the positive
+half, hence p_max and Q_SIDE, is unchanged). Slowly driven between slowly turning surfaces the oil holds
+tension; it cavitates once the film is driven (ω_e/2 for the wedge, ε̇/ε for the squeeze) or its surfaces
+turn faster than ω_c. The blend is smooth (C² at a = b = 0, C^∞ elsewhere) and w = 1 at rest, where it
+removes the kink. ``cavitation_onset`` = ω_c (1/s, default ``CAVITATION_ONSET``); w < 4e-18 (0 in the
+code: the sharp Gümbel π-film bit for bit) wherever x² > 40, e.g. for ω_c = 10 1/s wherever the surfaces
+turn at an rms speed above 600 rpm, so at every speed of a turbocharger's operation and of its whirls;
+``cavitation_onset = 0`` is the sharp condition at every speed.
+
 ``full_film=True`` keeps the whole pressure field, negative part included (the 2pi film of a squeeze
 film damper whose supply pressure or end seals keep the oil from cavitating): the integrals run over
 (0, 2 pi), where sin cos / w^3 integrates to 0, sin^2 / w^3 to pi / (1-eps^2)^1.5 and cos^2 / w^3 to
@@ -53,21 +70,27 @@ from turbobearing.film.lumped_outputs import write_lumped_outputs
 # Packed parameters of the short-bearing kernel.
 S_EPS_MAX, S_CAV_SHEAR, S_FEED, S_EDGE_FEED, S_CONTACT = 0, 1, 2, 3, 4
 S_FULL = S_CONTACT + N_CONTACT  # 1: full (2 pi) film, 0: pi-film
-N_SHORT = S_FULL + 1
+S_CAV_ONSET = S_FULL + 1  # omega_c (1/s) of the cavitation onset (module docstring)
+N_SHORT = S_CAV_ONSET + 1
 N_FED = 192  # midpoint nodes around a fed land (force error ~1e-5, measured against 4x the nodes)
 
+CAVITATION_ONSET = 10.0  # 1/s: omega_c of the cavitation onset (module docstring)
+_ONSET_X2_MAX = 40.0  # exp(-40) = 4e-18: beyond, the pi-film to rounding
 EPS_CLOSED_FORM = 0.02  # below: Gauss–Legendre (cancellation of the closed forms ~ 1e-16 / eps^2)
 _GL_X, _GL_W = np.polynomial.legendre.leggauss(20)
 
 
-def pack_short(eps_max=0.999, cav_shear=1.0, feed=False, edge_feed=False, contact=None, full_film=False):
+def pack_short(eps_max=0.999, cav_shear=1.0, feed=False, edge_feed=False, contact=None, full_film=False,
+               cavitation_onset=CAVITATION_ONSET):
     """Packed parameter array for ``short_film``.
 
     eps_max: hydrodynamics is evaluated at min(eps, eps_max) (the CONTACT flag is raised above);
     cav_shear: fraction of full-film shear carried by the cavitated half film, in [0, 1];
     feed: mid-plane supply line at p_s (adds its Poiseuille flow); edge_feed: the film is a land held at
     p_s along one edge (superposed before the cavitation condition); contact: ``pack_contact(...)``;
-    full_film: keep the negative pressures (2 pi film) instead of the pi-film.
+    full_film: keep the negative pressures (2 pi film) instead of the pi-film; cavitation_onset: omega_c
+    (1/s): a pi-film driven and turning slower holds tension (module docstring; 0: the sharp Guembel
+    condition at every speed).
     """
     if feed and edge_feed:
         raise ParameterError("pack_short: feed (mid-plane line) and edge_feed (a land's groove edge) exclude each other")
@@ -78,7 +101,20 @@ def pack_short(eps_max=0.999, cav_shear=1.0, feed=False, edge_feed=False, contac
     prm[S_EDGE_FEED] = 1.0 if edge_feed else 0.0
     prm[S_CONTACT:S_FULL] = pack_contact() if contact is None else contact
     prm[S_FULL] = 1.0 if full_film else 0.0
+    prm[S_CAV_ONSET] = check_range("cavitation_onset", cavitation_onset, 0.0, 1.0e4, unit=" 1/s")
     return prm
+
+
+@njit(cache=True, nogil=True)
+def tension_weight(amp, eps, w_in, w_out, onset):
+    """Weight w = exp(-x^2) of the full film's negative half kept by the pi-film at creeping speeds,
+    x^2 = ((amp / eps)^2 + (w_in^2 + w_out^2) / 2) / onset^2 (module docstring); 0 beyond exp(-40)."""
+    lim = _ONSET_X2_MAX * onset * onset
+    spin2 = 0.5 * (w_in * w_in + w_out * w_out)
+    if spin2 >= lim or amp * amp >= lim * eps * eps:
+        return 0.0
+    x2 = ((amp / eps) ** 2 + spin2) / (onset * onset)
+    return math.exp(-x2) if x2 < _ONSET_X2_MAX else 0.0
 
 
 @njit(cache=True)
@@ -242,22 +278,29 @@ def short_film(ex, ey, vex, vey, w_in, w_out, D, L, c, mu, p_s, prm, ws, out):
     elif amp > 0.0:
         phi0 = math.atan2(b, a)
         j_total = TWO_PI / math.sqrt(1.0 - eps * eps)
-        if full:
+        w_t = 1.0 if full else tension_weight(amp, eps, w_in, w_out, prm[S_CAV_ONSET])
+        i_sc = 0.0
+        i_cc = 0.0
+        i_ss = 0.0
+        j_shear = 0.0
+        if w_t > 0.0:  # the full film's integrals
             q = 1.0 - eps * eps
-            i_sc = 0.0
-            i_ss = math.pi / (q * math.sqrt(q))
-            i_cc = math.pi * (1.0 + 2.0 * eps * eps) / (q * q * math.sqrt(q))
-            j_shear = j_total
-        else:
-            i_sc, i_cc, i_ss, j_full = half_film_integrals(eps, phi0)
-            j_shear = j_full + prm[S_CAV_SHEAR] * (j_total - j_full)
+            i_ss = w_t * math.pi / (q * math.sqrt(q))
+            i_cc = w_t * math.pi * (1.0 + 2.0 * eps * eps) / (q * q * math.sqrt(q))
+            j_shear = w_t * j_total
+        if w_t < 1.0:  # the pi-film's
+            h_sc, h_cc, h_ss, j_full = half_film_integrals(eps, phi0)
+            i_sc += (1.0 - w_t) * h_sc
+            i_cc += (1.0 - w_t) * h_cc
+            i_ss += (1.0 - w_t) * h_ss
+            j_shear += (1.0 - w_t) * (j_full + prm[S_CAV_SHEAR] * (j_total - j_full))
         fr = kf * (a * i_sc - b * i_cc)
         ft = kf * (a * i_ss - b * i_sc)
         phi_pk = _peak_angle(eps, phi0)
         wpk = 1.0 + eps * math.cos(phi_pk)
         pmax = 1.5 * mu * L * L / (c * c) * amp * math.sin(phi_pk - phi0) / (wpk * wpk * wpk)
         q_side = 2.0 * L * R * c * amp
-        cav = 0.0 if full else 0.5
+        cav = 0.5 * (1.0 - w_t)
     else:
         fr = 0.0
         ft = 0.0
