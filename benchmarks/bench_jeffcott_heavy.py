@@ -106,15 +106,19 @@ def run_creep(window, rate):
     return res
 
 
-@njit(cache=True)
-def _sample_all(t, Y, S, rows, bout):
+def _sampler():
+    """Compiled loop evaluating every channel at LSODA's output states (numba cannot import inside it)."""
     from turbobearing.system.rhs import sample
 
-    dy = np.empty(Y.shape[0])
-    y = np.empty(Y.shape[0])
-    for k in range(t.size):
-        y[:] = Y[:, k]
-        sample(t[k], y, S, dy, bout, rows[k])
+    @njit
+    def sample_all(t, Y, S, rows, bout):
+        dy = np.empty(Y.shape[0])
+        y = np.empty(Y.shape[0])
+        for k in range(t.size):
+            y[:] = Y[:, k]
+            sample(t[k], y, S, dy, bout, rows[k])
+
+    return sample_all
 
 
 def run_lsoda(duration, start_rpm, rate):
@@ -134,11 +138,13 @@ def run_lsoda(duration, start_rpm, rate):
         return dy
 
     f(0.0, y0)
+    sample_all = _sampler()
+    sample_all(np.zeros(1), y0[:, None].copy(), S, np.zeros((1, len(s.channels()))), bout)  # compile
     t_eval = np.arange(0.0, duration, 1.0 / rate)
     t0 = time.perf_counter()
     sol = solve_ivp(f, (0.0, duration), y0, method="LSODA", t_eval=t_eval, rtol=1e-4, atol=s.atol(1e-4))
     rows = np.zeros((sol.t.size, len(s.channels())))
-    _sample_all(sol.t, np.ascontiguousarray(sol.y), S, rows, bout)
+    sample_all(sol.t, np.ascontiguousarray(sol.y), S, rows, bout)
     wall = time.perf_counter() - t0
     return {"wall_s": wall, "status": int(sol.status), "rhs_evaluations": nfev[0], "samples": int(sol.t.size),
             **summary(s.channels(), rows)}
@@ -186,6 +192,7 @@ def main():
         return
     print(f"jeffcott-heavy: run-up from {a.start_rpm:g} rpm over {a.duration:g} s, {a.rate:g} Hz output; load: {os.getloadavg()[0]:.1f}")
     res = {"turbobearing": run_turbobearing(a.duration, a.start_rpm, a.rate)}
+    print(f"  turbobearing     {res['turbobearing']}", flush=True)
     if a.baseline_src:
         env = dict(os.environ, PYTHONPATH=os.path.abspath(a.baseline_src))
         out = subprocess.run([sys.executable, os.path.abspath(__file__), "--json-only", "--duration", str(a.duration),
