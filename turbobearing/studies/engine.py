@@ -72,8 +72,13 @@ def run_distributed(cases: list[Case], root, scheduler=None, workers=None, retri
         if cases:
             client.run(import_case_modules)
             try:
-                wall = client.submit(warm_cache, cases[0], pure=False).result()
-                say(f"numba cache warm ({wall:.1f} s on one worker)")
+                # every worker loads the compiled kernels before the cases (a cold cache compiles once per
+                # worker, concurrently); a worker left cold loads them inside its first case, seconds the
+                # other worker spends on cases
+                warm = [client.submit(warm_cache, cases[0], workers=[w], allow_other_workers=False, pure=False)
+                        for w in client.scheduler_info()["workers"]]
+                walls = client.gather(warm)
+                say(f"numba cache warm ({max(walls):.1f} s on {len(walls)} workers)")
             except Exception as exc:  # e.g. the first case is invalid: it fails as a case below, with its reason
                 say(f"numba cache warm-up skipped ({type(exc).__name__}: {exc}); the workers compile as they go")
         futures = {client.submit(run_case, c, str(root), key=f"case-{c.name}-{os.urandom(4).hex()}", pure=False,
