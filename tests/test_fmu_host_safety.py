@@ -148,11 +148,12 @@ def test_failed_initialisation_is_an_error_and_reset_recovers(fmus, fmi2_instanc
         assert b.step(0.0, H) == ERROR and "not initialised: exitInitializationMode failed" in b.last()
         assert b.dll.fmi2Reset(b.c) == OK
         # a creeping first speed (no steady operating point) and smooth films (no asperities to rest on):
-        # the start is refused when read and at the step
+        # the start is refused when read and at the step (at 0.1 rad/s the inner π-film, holding tension
+        # at creeping speeds since its cavitation onset, carries the load: 1e-3 rad/s)
         smooth = {f"{film}.roughness_{side}_um": 0.0 for film in ("inner", "outer") for side in ("inner", "outer")}
         assert b.init(smooth) == OK
-        b.set({**GOOD, "shaft.speed": 0.1})
-        assert b.get(OUTS)[0] == ERROR and "no steady operating point found at 1 rpm" in b.last()
+        b.set({**GOOD, "shaft.speed": 1e-3})
+        assert b.get(OUTS)[0] == ERROR and "no steady operating point found at 0 rpm" in b.last()
         assert b.step(0.0, H) == DISCARD
         assert b.dll.fmi2Reset(b.c) == OK
         # a host that never sets the required inputs: Error at the first step, not a silent stop

@@ -126,7 +126,7 @@ def test_creeping_start_carries_its_load_at_its_own_velocities():
 @pytest.mark.parametrize("rpm", [0.0, 1e-6, 20.0])
 def test_runup_from_rest_or_crawl(rpm):
     """From rest and from a crawling shaft the run-up starts balanced on the asperities and runs in the
-    steps of full films: 2 ms took 12 steps (before the π-films' cavitation onset: 179 889 from rest,
+    steps of full films: 2 ms took 11–12 steps (before the π-films' cavitation onset: 179 889 from rest,
     3 778 from 20 rpm; full films 12). The recorded forces stay at the load (14.76 N on the journals):
     measured 14.764 N at t = 0, medians 14.767–14.781 N, at most 14.845 N (the π films' switch gave
     52.5 N at t = 0 from 20 rpm and a 70.5 N transient in the left ring's outer film from 1e-6 rpm);
