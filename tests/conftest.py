@@ -110,11 +110,21 @@ class Fmi2Instance:
     def step(self, t, h) -> int:
         return self.dll.fmi2DoStep(self.c, float(t), float(h), 1)
 
+    def set_integer(self, values: dict) -> int:
+        import ctypes
+        arr, n = self._vrs(values)
+        return self.dll.fmi2SetInteger(self.c, arr, n, (ctypes.c_int * n)(*[int(v) for v in values.values()]))
+
     def init(self, params: dict | None = None) -> int:
+        """Initialise with ``params`` set in initialisation mode (Integer parameters by fmi2SetInteger)."""
         self.dll.fmi2SetupExperiment(self.c, 0, 0.0, 0.0, 0, 0.0)
         self.dll.fmi2EnterInitializationMode(self.c)
         if params:
-            assert self.set(params) == 0
+            types = {v.name: v.type for v in self.md.modelVariables}
+            ints = {k: v for k, v in params.items() if types.get(k) == "Integer"}
+            reals = {k: v for k, v in params.items() if k not in ints}
+            assert not reals or self.set(reals) == 0
+            assert not ints or self.set_integer(ints) == 0
         return self.dll.fmi2ExitInitializationMode(self.c)
 
     def free(self):

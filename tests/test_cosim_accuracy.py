@@ -54,14 +54,16 @@ def test_cosim_matches_monolithic_within_one_percent(setup):
 
 
 def test_explicit_couplings_converge_to_the_monolithic_run(setup):
-    """Jacobi and Gauss-Seidel are first order in the step: at 20 krpm, where the well-fed outer films whirl
-    (sub1), their nose error is 18 % at 5 us, 6.8 % at 2.5 us, 2.8 % at 1.25 us (measured); the interface
-    coupling is within 0.009 % at 5 us (measured; test_cosim_interface tests it at 20 us)."""
+    """Jacobi and Gauss-Seidel converge with the step: at 20 krpm, where the well-fed outer films whirl
+    (sub1), the Jacobi nose error is 1.07 % at 5 us, 0.69 % at 2.5 us, 0.40 % at 1.25 us (measured; 18 /
+    6.8 / 2.8 % while a bearing's outputs after a step mixed the step's end state with its start
+    kinematics); the interface coupling is within 0.009 % at 5 us (measured; test_cosim_interface tests it
+    at 20 us)."""
     model, fmus, ref = setup
     err = [_compare(cosimulate(model, fmus, T, h, "jacobi", operation_values(RPM, RPM, 1.0), inprocess=True), ref)
            for h in (5e-6, 2.5e-6)]
-    assert err[1]["nose_err"] < 0.5 * err[0]["nose_err"] and err[1]["nose_err"] < 0.1, err
-    assert abs(err[1]["f"] - err[1]["f_ref"]) < 0.02 * err[1]["f_ref"], err
+    assert err[1]["nose_err"] < 0.75 * err[0]["nose_err"] and err[1]["nose_err"] < 0.01, err
+    assert abs(err[1]["f"] - err[1]["f_ref"]) < 0.01 * err[1]["f_ref"], err
 
 
 def test_fmi_and_in_process_give_the_same_run(setup):
@@ -76,10 +78,10 @@ def test_explicit_coupling_fails_at_a_step_the_implicit_one_survives(setup):
     model, fmus, ref = setup
     op = operation_values(RPM, RPM, 1.0)
     with pytest.raises(CosimError, match="outside the inner clearance"):
-        cosimulate(model, fmus, T, 2e-5, "jacobi", op, inprocess=True)
-    rec = cosimulate(model, fmus, T, 2e-5, "implicit", op, inprocess=True)
+        cosimulate(model, fmus, T, 4e-5, "jacobi", op, inprocess=True)  # stable at 20 us (1.3 %)
+    rec = cosimulate(model, fmus, T, 4e-5, "implicit", op, inprocess=True)
     c = _compare(rec, ref)
-    assert 0.01 < c["nose_err"] < 0.1  # stable, but first order: 3.8 % at this step
+    assert 0.01 < c["nose_err"] < 0.1  # stable, but first order: 8.7 % at this step (measured)
 
 
 def test_short_runup_matches_monolithic(setup):

@@ -58,9 +58,10 @@ def test_local_model_reproduces_the_journal_acceleration_and_its_rate(model):
         ix, iy = sysm.S[3][b, 0], sysm.S[3][b, 1]
         return np.array([dy[n + ix], dy[n + iy]]), dy.copy()
 
-    sig = np.zeros(IM.N_SIGNALS)
+    signals = np.zeros((2, IM.N_SIGNALS))
+    IM.interface_signals(sysm, 0.0, y, bout, signals)
     for b in range(2):
-        IM.station_interface(sysm, 0.0, y, b, bout, sig)
+        sig = signals[b]
         ix, iy = sysm.S[3][b, 0], sysm.S[3][b, 1]
         r, v = y[[ix, iy]], y[[n + ix, n + iy]]
         g = sig[IM.I_G:IM.I_G + 4].reshape(2, 2)

@@ -128,6 +128,34 @@ def test_bearing_creeping_start_rests_on_its_asperities(bearing, steady_journal)
     _recovers(b, s1, ref)
 
 
+def test_a_start_deeper_than_the_clearance_is_refused_naming_the_start(fmus, fmi2_instance):
+    """init.load 1000 N at a creeping first speed: the films carry nothing, the rest start sinks the ring
+    into the outer film's asperities beyond its clearance (eccentricity ratio 1.007, measured), with the
+    journal exactly where the start puts it. The refusal names the start and its parameters, not the
+    inputs (it blamed housing.x/y before)."""
+    from turbobearing.bearings.factory import build_bearings
+    from turbobearing.model.loader import load_model
+
+    load = (0.0, -1000.0)
+    journal = build_bearings(load_model("tc-ffrb"))[1].start_state(load, 0.1)[1]
+    b = fmi2_instance(fmus / "FloatingRingBearing.fmu", "compressor")
+    try:
+        assert b.init({"bearing.index": 1, "init.load.x": load[0], "init.load.y": load[1]}) == OK
+        assert b.set({**GOOD, "journal.x": journal[0], "journal.y": journal[1], "shaft.speed": 0.1}) == OK
+        assert b.step(0.0, H) == DISCARD
+        msg = b.last()
+        assert "the start state puts the ring outside the outer clearance (eccentricity ratio 1.007" in msg, msg
+        assert "init.steady = 1 at shaft.speed = 0.1 rad/s" in msg and "init.load = (0, -1000) N" in msg, msg
+        assert "housing.x" not in msg and "journal.x" not in msg, msg
+        # the same inputs with the centred start are fine
+        assert b.dll.fmi2Reset(b.c) == OK
+        assert b.init({"bearing.index": 1, "init.load.y": load[1], "init.steady": 0}) == OK
+        assert b.set({**GOOD, "journal.x": 0.0, "journal.y": 0.0, "shaft.speed": 0.1}) == OK
+        assert b.step(0.0, H) == OK, b.last()
+    finally:
+        b.free()
+
+
 def test_a_step_that_would_take_too_long_is_refused_with_the_reason(bearing):
     """Bounded step cost: a journal at 1 km/s needs an absurdly fine integration; the step stops at the
     work limit (solver.max_steps, default 500 internal steps) and is refused, naming it."""

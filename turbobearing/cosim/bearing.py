@@ -30,8 +30,8 @@ from turbobearing.bearings.factory import build_bearing, build_bearings
 from turbobearing.bearings import interface as BI
 from turbobearing.bearings.interface import KIN_NAMES, N_KIN, N_KIN_RADIAL
 from turbobearing.bearings.linearisation import journal_coefficients
-from turbobearing.cosim.stepping import advance, max_steps_var
-from turbobearing.cosim.component import Component, CosimInputError, Var, fmi_unit
+from turbobearing.cosim.stepping import advance, max_steps_var, new_jac_clock
+from turbobearing.cosim.component import Component, CosimInputError, Var, fmi_unit, selector
 from turbobearing.cosim import interface_model as IM
 from turbobearing.cosim import modelparams as mp
 from turbobearing.errors import TurbobearingError
@@ -120,8 +120,10 @@ class BearingComponent(Component):
     fmu_name = ""  # its FMU's class (and file) name
     table = "bearing"  # the model file's table of its kind
     inputs = RADIAL_INPUTS  # the KIN entries it takes as inputs
-    state_attributes = ("y", "h_int", "kin_eval", "state_ready", "start_kin", "work", "h_if", "work_if", "mean")
-    restore_attributes = ("y", "h_int", "h_if", "kin_eval", "mean", "state_ready", "start_kin")
+    state_attributes = ("y", "h_int", "kin_eval", "state_ready", "start_kin", "work", "h_if", "work_if", "mean",
+                        "jac_clock", "jac_clock_if")
+    restore_attributes = ("y", "h_int", "h_if", "kin_eval", "mean", "state_ready", "start_kin", "jac_clock",
+                          "jac_clock_if")
 
     def __init__(self, model_source: str, bearing_name: str | None = None):
         super().__init__()
@@ -173,6 +175,11 @@ class BearingComponent(Component):
                              "C = -dF/dv)", 0.0, depends_on=names, group=self.g_coef))
                 for n, u in zip(COEF_NAMES, COEF_UNITS)])
         self.finish_declaration()
+        # the per-step paths read and write these runs of value references as slices (views)
+        self.kin_vrs, self.out_vrs = selector(self.kin_vrs), selector(self.out_vrs)
+        if self.radial:
+            self.if_vrs, self.mean_vrs = selector(self.if_vrs), selector(self.mean_vrs)
+        self.inputs_sel = selector(self.inputs)
         self.y = np.zeros(2 + proto.n_states)
         self.h_int = 1e-7
         self.h_if = 1e-7
@@ -180,6 +187,8 @@ class BearingComponent(Component):
         self.kin_eval = np.zeros(N_KIN)  # the inputs fill their entries; the others stay 0
         self.state_ready = False
         self.start_kin = None
+        self.start_journal = None  # where the start puts the journal (init.steady = 1)
+        self.at_start = False
 
     def _build(self, model):
         """The bearing object of this instance's table in ``model``."""
@@ -252,6 +261,8 @@ class BearingComponent(Component):
         # the integrator's Jacobian and factors live across communication steps; they shape the next
         # steps, so they belong to the FMU state (exact rollback)
         self.work = I.new_rosw_work(self.y.size)
+        self.jac_clock = new_jac_clock()
+        self.jac_clock_if = new_jac_clock()
         # interface coupling (used when the rotor's interface signals are connected): the bearing on the
         # local journal model, its own integrator step and Jacobian
         if self.radial:
@@ -264,7 +275,7 @@ class BearingComponent(Component):
         self.mean = np.full(2, np.nan)
         self.state_ready = False
         self.start_kin = None
-        self.kin_eval[self.inputs] = self.v[self.kin_vrs]
+        self.kin_eval[self.inputs_sel] = self.v[self.kin_vrs]
 
     def _ensure_state(self) -> None:
         # the initial state needs the inputs at the start (shaft speed), which a host sets after leaving
@@ -284,16 +295,18 @@ class BearingComponent(Component):
     def _initial_state(self, kin) -> np.ndarray:
         """The bearing's start states at the KIN vector ``kin`` of the start."""
         speed = float(kin[BI.KIN_OMEGA])
+        self.start_journal = None
         if self.v[self.index["init.steady"]]:
             load = (self.v[self.index["init.load.x"]], self.v[self.index["init.load.y"]])
-            return self.bearing.start_state(load, speed, housing=(kin[BI.KIN_HX], kin[BI.KIN_HY]))[0]
+            state, self.start_journal = self.bearing.start_state(load, speed, housing=(kin[BI.KIN_HX], kin[BI.KIN_HY]))
+            return state
         return self.bearing.initial_state(speed)
 
     # ------------------------------------------------------------------ outputs
     def _inputs_changed(self) -> None:
         super()._inputs_changed()
         if self.initialized:
-            self.kin_eval[self.inputs] = self.v[self.kin_vrs]
+            self.kin_eval[self.inputs_sel] = self.v[self.kin_vrs]
 
     def _refresh(self, group: int) -> None:
         self._ensure_state()
@@ -315,14 +328,14 @@ class BearingComponent(Component):
     # ------------------------------------------------------------------ step
     def _step(self, t: float, h: float) -> None:
         self._ensure_state()
+        self.at_start = not self.state_ready  # the first step: the state is the start (geometry messages)
         self.state_ready = True
         kin = self.v[self.kin_vrs]
         self._geometry_check(kin)
         if self.radial:
             signals = self.v[self.if_vrs]
             if signals[IM.I_G:IM.I_G + 4].any():
-                self._step_interface(t, h, kin, signals)
-                return
+                return self._step_interface(t, h, kin, signals)
         full = self._full(kin)
         ext = self.ext
         for k in self.inputs:
@@ -335,10 +348,11 @@ class BearingComponent(Component):
         y = self.y
         y[1] = speed
         self.h_int = advance(y, t, h, self.h_int, self.S, self.atol, self.rtol, self.bout, self.stats, self.work,
-                             "bearing", "; the ring may be in hard contact", self.max_steps)
+                             "bearing", "; the ring may be in hard contact", self.max_steps, self.jac_clock)
         self.mean[:] = np.nan  # no mean force without the journal model: force_mean is the force
         # kinematics at the end of the step, as the step assumed them (the host may set new ones)
         self._end_kinematics(kin, h)
+        return self._end_outputs(self.bout)
 
     def _step_interface(self, t, h, kin, signals) -> None:
         """The step on the rotor's local journal model (``interface_model``): journal, ring and films
@@ -352,11 +366,24 @@ class BearingComponent(Component):
         jm = self.jm
         jm.start_step(t, kin, signals, self.y[2:])
         self.h_if = advance(jm.y, t, h, self.h_if, jm.S, self.atol_if, self.rtol, jm.bout, self.stats, self.work_if,
-                            "bearing", "; the ring may be in hard contact", self.max_steps)
+                            "bearing", "; the ring may be in hard contact", self.max_steps, self.jac_clock_if)
         self.y[2:] = jm.y[jm.s0:]
         self.y[1] = kin[4]
         self.mean[:] = jm.mean_force(h)
         self._end_kinematics(kin, h, jm.journal())
+        return self._end_outputs(jm.bout)
+
+    def _end_outputs(self, bout) -> tuple[int, ...]:
+        """The outputs at the end of the step from the integrator's last evaluation (``bout``: the kernel's
+        outputs at the step's end state and kinematics, which a refresh would compute again), checked
+        finite; returns the group they fill."""
+        out = bout[:self.out.size]
+        if not np.isfinite(out.sum()):
+            bad = [n for n, x in zip(self.bearing.out_names, out) if not np.isfinite(x)]
+            raise TurbobearingError(f"bearing: output {bad[0]} is not finite at the end of the step")
+        self.out[:] = out
+        self.v[self.out_vrs] = out
+        return (self.g_out,)
 
     def _end_kinematics(self, kin, h, journal=None) -> None:
         """The KIN vector at the end of a step: the positions moved on by their velocities, the journal's
@@ -370,11 +397,11 @@ class BearingComponent(Component):
 
     def _outputs_at(self, kin) -> None:
         """Kernel outputs at the step's inputs (reused if the host already read them), checked finite."""
-        if self.stale[self.g_out] or not np.array_equal(self.kin_eval[self.inputs], kin):
-            self.kin_eval[self.inputs] = kin
+        if self.stale[self.g_out] or not np.array_equal(self.kin_eval[self.inputs_sel], kin):
+            self.kin_eval[self.inputs_sel] = kin
             self._refresh(self.g_out)
             self.stale[self.g_out] = False
-        if not np.all(np.isfinite(self.out)):
+        if not np.isfinite(self.out.sum()) and not np.isfinite(self.out).all():
             bad = [n for n, x in zip(self.bearing.out_names, self.out) if not np.isfinite(x)]
             raise TurbobearingError(f"bearing: output {bad[0]} is not finite at the inputs "
                                     f"{dict(zip((KIN_NAMES[i] for i in self.inputs), kin.tolist()))}")
@@ -398,6 +425,8 @@ class FloatingRingComponent(BearingComponent):
         from turbobearing.bearings.floating_ring import D_EPS_I, D_EPS_O
 
         e_i, e_o = self.out[D_EPS_I], self.out[D_EPS_O]
+        if self.at_start and not (e_i < 1.0 and e_o < 1.0):
+            self._check_start(kin, e_i, e_o)
         if not e_i < 1.0:
             raise CosimInputError(
                 f"bearing: inputs journal.x = {kin[0]:.6g} m, journal.y = {kin[1]:.6g} m put the "
@@ -407,6 +436,33 @@ class FloatingRingComponent(BearingComponent):
             raise CosimInputError(
                 f"bearing: inputs housing.x = {kin[5]:.6g} m, housing.y = {kin[6]:.6g} m put the "
                 f"ring outside the outer clearance (eccentricity ratio {e_o:.4g} >= 1)")
+
+
+    def _check_start(self, kin, e_i, e_o) -> None:
+        """At the first step: raise naming the start if the start state itself lies outside a clearance
+        (the rest start under a large init.load sinks journal and ring into their films' asperities deeper
+        than the clearance: tc-ffrb's turbine bearing under 1000 N, inner eccentricity ratio 1.019 with the
+        journal where the start puts it); inputs that miss a good start are left to the caller's message."""
+        from turbobearing.bearings.floating_ring import D_EPS_I
+
+        if self.start_journal is None:  # init.steady = 0: ring centred, films unloaded
+            return
+        if e_o < 1.0:  # the inner film: is it outside with the journal where the start puts it?
+            k = self.kin_eval.copy()
+            k[BI.KIN_JX], k[BI.KIN_JY] = self.start_journal
+            self.bearing.kernel(self.params, self.ws, self.y[2:], k, self.dstate_fd, self.out_fd)
+            if self.out_fd[D_EPS_I] < 1.0:
+                return
+            what = (f"journal outside the inner clearance (eccentricity ratio {self.out_fd[D_EPS_I]:.4g} >= 1 with the "
+                    f"journal where the start puts it, ({self.start_journal[0]:.6g}, {self.start_journal[1]:.6g}) m)")
+        else:  # the ring's position is the start's alone
+            what = f"ring outside the outer clearance (eccentricity ratio {e_o:.4g} >= 1)"
+        lx, ly = self.v[self.index["init.load.x"]], self.v[self.index["init.load.y"]]
+        raise CosimInputError(
+            f"bearing: the start state puts the {what}: with init.steady = 1 at shaft.speed = {kin[self.i_speed]:.6g} "
+            f"rad/s the films do not carry init.load = ({lx:.6g}, {ly:.6g}) N, so journal and ring start resting on "
+            "their films' asperities, and under this load they sink deeper than the clearance; start with a smaller "
+            "init.load, a higher shaft.speed or init.steady = 0")
 
 
 class BallSFDComponent(BearingComponent):

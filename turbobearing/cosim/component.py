@@ -87,6 +87,15 @@ class Var:
 NOMINAL_LENGTH = 1e-5
 
 
+def selector(index):
+    """``index`` (value references) as a slice if it is a run of consecutive ones: reading ``v[slice]`` is a
+    view and costs a fifth of a fancy index, and the per-step paths do it dozens of times."""
+    idx = np.asarray(index, dtype=np.int64)
+    if idx.size and np.array_equal(idx, np.arange(idx[0], idx[0] + idx.size)):
+        return slice(int(idx[0]), int(idx[0]) + idx.size)
+    return idx
+
+
 class Component:
     """Base of the co-simulation components (see module docstring). Subclasses declare variables in
     ``__init__`` and implement ``_initialize``, ``_step`` and ``_refresh(group)``."""
@@ -151,6 +160,9 @@ class Component:
         self._checked_outputs = np.array([i for i in self.output_vrs
                                           if self.group_of[i] < 0 or self.group_of[i] in self.checked_groups],
                                          dtype=np.int64)
+        self._checked_sel = selector(self._checked_outputs)
+        self._input_sel = selector(self.input_vrs)
+        self._required_sel = selector(self.required_inputs)
 
     def vr(self, name: str) -> int:
         try:
@@ -206,6 +218,11 @@ class Component:
             self._inputs_changed()
 
     def _inputs_changed(self) -> None:
+        """A host wrote an input: every lazy output group is stale (subclasses also take the inputs in)."""
+        self._state_changed()
+
+    def _state_changed(self) -> None:
+        """The state moved (a step, a rollback): every lazy output group is stale."""
         for g in range(self._n_groups):
             self.stale[g] = True
 
@@ -231,7 +248,7 @@ class Component:
 
     def _check_finite_inputs(self) -> None:
         vals = self.v[self.input_vrs]
-        if not np.isfinite(vals).all():
+        if not math.isfinite(vals.sum()) and not np.isfinite(vals).all():
             i = self.input_vrs[np.argmax(~np.isfinite(vals))]
             raise CosimInputError(f"input {self.vars[i].name} = {self.v[i]} is not finite")
 
@@ -278,12 +295,14 @@ class Component:
         self._inputs_changed()
 
     def check_inputs(self) -> None:
-        # vectorised: this runs every communication step
-        unset = ~self.was_set[self.required_inputs]
-        if unset.any():
+        # this runs every communication step: a sum is finite unless some input is not (or it overflows,
+        # which the exact test then tells apart)
+        if not self.was_set[self._required_sel].all():
+            unset = ~self.was_set[self.required_inputs]
             i = self.required_inputs[np.argmax(unset)]
             raise CosimUsageError(f"required input {self.vars[i].name} was never set by the host (is it connected?)")
-        self._check_finite_inputs()
+        if not math.isfinite(self.v[self._input_sel].sum()):
+            self._check_finite_inputs()
 
     def step(self, t: float, h: float) -> None:
         if not self.initialized:
@@ -295,20 +314,22 @@ class Component:
         self.check_inputs()
         saved = self._save_for_step()
         try:
-            self._step(float(t), float(h))
+            fresh = self._step(float(t), float(h)) or ()
             # outputs must be finite: refresh the cheap groups now (the rest is checked when read)
             for g in self.checked_groups:
                 self._refresh(g)
-            vals = self.v[self._checked_outputs]
-            if not np.isfinite(vals).all():
+            vals = self.v[self._checked_sel]
+            if not math.isfinite(vals.sum()) and not np.isfinite(vals).all():
                 i = self._checked_outputs[np.argmax(~np.isfinite(vals))]
                 raise TurbobearingError(f"output {self.vars[i].name} became {self.v[i]} at t = {t + h:.9g} s")
         except BaseException:
             self._restore_after_step(saved)
             raise
         self.time = t + h
-        self._inputs_changed()
+        self._state_changed()
         for g in self.checked_groups:
+            self.stale[g] = False
+        for g in fresh:  # groups the step itself left at the end of the step
             self.stale[g] = False
 
     def _save_for_step(self):
@@ -326,7 +347,7 @@ class Component:
                 cur[...] = x  # in place: packed systems hold views of some arrays
             else:
                 setattr(self, n, x)
-        self._inputs_changed()
+        self._state_changed()
 
     # ------------------------------------------------------------------ state
     def layout(self) -> list:
@@ -365,7 +386,8 @@ class Component:
     def _initialize(self) -> None:
         raise NotImplementedError
 
-    def _step(self, t: float, h: float) -> None:
+    def _step(self, t: float, h: float):
+        """Advance from t to t + h; may return the lazy output groups it left at the end of the step."""
         raise NotImplementedError
 
     def _refresh(self, group: int) -> None:

@@ -24,7 +24,7 @@ the same step (Gauss–Seidel, bearings first), so the momentum the journal exch
 sides. The bearing's journal is set back to the rotor's at every communication point.
 
 This module holds both halves of that one model: ``JournalModel`` (the bearing's side: the compiled
-system of the bearing on its journal) and ``station_interface`` (the rotor's side: a, ȧ, G, L_K, L_C).
+system of the bearing on its journal) and ``interface_signals`` (the rotor's side: a, ȧ, G, L_K, L_C).
 """
 
 from __future__ import annotations
@@ -142,14 +142,12 @@ RATE_STEP = 1e-9  # s: forward difference of a along the motion (unbalance turns
 
 
 @njit(cache=True)
-def _rest(t, y, S, b, o, dy, bout, lk, lc):
-    """a of station b at (t, y), with lk, lc filled; dy is left holding the state derivative."""
+def _accel(y, S, b, o, dy, bout, lk, lc):
+    """a of station b from the right-hand side's derivative dy and outputs bout at y, with lk, lc filled."""
     A, Minv, bdof = S[0], S[1], S[3]
     n = int(S[R.S_SCAL][R.SC_N])
-    R.rhs(t, y, S, dy, bout)
     om = dy[2 * n]  # the angle's rate is the speed, prescribed or a state
     omd = dy[2 * n + 1]
-    ix, iy = bdof[b, 0], bdof[b, 1]
     f = (bout[o + OUT_FX], bout[o + OUT_FY])
     a = np.zeros(2)
     for i in range(2):
@@ -165,22 +163,40 @@ def _rest(t, y, S, b, o, dy, bout, lk, lc):
 
 
 @njit(cache=True)
-def _station(t, y, S, b, o, dy, y1, bout, out):
+def _signals(t, y, S, ooff, dy, dy1, y1, bout, bout1, out, horizon, y_end):
+    """Fill out[b] (``NAMES`` order) for every station b: one compiled call, three right-hand sides (at
+    t, at t + RATE_STEP along the motion, at the prediction's end) for all stations."""
+    Minv, bdof = S[1], S[3]
+    nb = out.shape[0]
     lk = np.zeros((2, 2))
     lc = np.zeros((2, 2))
-    a = _rest(t, y, S, b, o, dy, bout, lk, lc)
+    sk = np.zeros((2, 2))  # lk, lc of the other points (not returned)
+    sc = np.zeros((2, 2))
+    R.rhs(t, y, S, dy, bout)
     for i in range(y.size):
         y1[i] = y[i] + RATE_STEP * dy[i]
     t1 = t + RATE_STEP
-    a1 = _rest(t1, y1, S, b, o, dy, bout, np.zeros((2, 2)), np.zeros((2, 2)))
-    Minv, bdof = S[1], S[3]
-    for i in range(2):
-        out[I_ACC + i] = a[i]
-        out[I_RATE + i] = (a1[i] - a[i]) / (t1 - t)
-        for j in range(2):
-            out[I_G + 2 * i + j] = Minv[bdof[b, i], bdof[b, j]]
-            out[I_LK + 2 * i + j] = lk[i, j]
-            out[I_LC + 2 * i + j] = lc[i, j]
+    R.rhs(t1, y1, S, dy1, bout1)
+    for b in range(nb):
+        o = ooff[b]
+        a = _accel(y, S, b, o, dy, bout, lk, lc)
+        a1 = _accel(y1, S, b, o, dy1, bout1, sk, sc)
+        for i in range(2):
+            out[b, I_ACC + i] = a[i]
+            out[b, I_RATE + i] = (a1[i] - a[i]) / (t1 - t)
+            out[b, I_END + i] = a[i]
+            for j in range(2):
+                out[b, I_G + 2 * i + j] = Minv[bdof[b, i], bdof[b, j]]
+                out[b, I_LK + 2 * i + j] = lk[i, j]
+                out[b, I_LC + 2 * i + j] = lc[i, j]
+        out[b, I_HOR] = 0.0
+    if horizon > 0.0:
+        R.rhs(t + horizon, y_end, S, dy1, bout1)
+        for b in range(nb):
+            a_end = _accel(y_end, S, b, ooff[b], dy1, bout1, sk, sc)
+            out[b, I_END] = a_end[0]
+            out[b, I_END + 1] = a_end[1]
+            out[b, I_HOR] = horizon
 
 
 @njit(cache=True)
@@ -212,18 +228,12 @@ def _start_step(S, y, s0, t, kin, sig, states):
     ext[0, 8] = t
 
 
-def station_interface(system, t, y, b, bout, out, horizon=0.0, y_end=None) -> None:
-    """Fill ``out`` (``NAMES`` order) for station b of the rotor ``system`` (an ``AssembledSystem`` with
-    external bearings, whose input-force bearings hold the forces of the step) at (t, y); ``y_end`` is
-    the state predicted at t + ``horizon`` (None: no prediction). ȧ is the forward difference of a along
-    the state derivative over ``RATE_STEP`` (the rotor is linear, so only rounding and the unbalance's
-    turning limit it)."""
-    dy, y1 = np.empty_like(y), np.empty_like(y)
-    o = int(system.ooff[b])
-    _station(t, y, system.S, b, o, dy, y1, bout, out)
-    if y_end is None or not horizon > 0.0:
-        out[I_END:I_END + 2] = out[I_ACC:I_ACC + 2]
-        out[I_HOR] = 0.0
-    else:
-        out[I_END:I_END + 2] = _rest(t + horizon, y_end, system.S, b, o, dy, bout, np.zeros((2, 2)), np.zeros((2, 2)))
-        out[I_HOR] = horizon
+def interface_signals(system, t, y, bout, out, horizon=0.0, y_end=None) -> None:
+    """Fill ``out`` (stations × ``NAMES``) for the rotor ``system`` (an ``AssembledSystem`` with external
+    bearings, whose input-force bearings hold the forces of the step) at (t, y); ``y_end`` is the state
+    predicted at t + ``horizon`` (None: no prediction). ȧ is the forward difference of a along the state
+    derivative over ``RATE_STEP`` (the rotor is linear, so only rounding and the unbalance's turning
+    limit it). ``bout`` is left holding the outputs at (t, y)."""
+    has_end = y_end is not None and horizon > 0.0
+    _signals(t, y, system.S, system.ooff, np.empty_like(y), np.empty_like(y), np.empty_like(y), bout,
+             np.empty_like(bout), out, horizon if has_end else 0.0, y_end if has_end else y)

@@ -63,15 +63,50 @@ def is_coefficient_input(var: str) -> bool:
 
 
 class _Link:
-    """All connections from one component to another, moved in one get and one set call."""
+    """All connections from one component to another, moved in one get and one set call; ``buf`` is the
+    link's slice of its destination's input buffer (``_Inputs``)."""
 
-    def __init__(self, src, dst, pairs):
+    def __init__(self, src, dst, pairs, buf):
         self.src, self.dst = src, dst
-        self.buf = np.zeros(len(pairs))
-        self.read = src.reader([src.vr(a) for a, _ in pairs], self.buf)
+        self.buf = buf
+        self.src_vrs = [src.vr(a) for a, _ in pairs]
+        self.read = src.reader(self.src_vrs, self.buf)
         self.write = dst.writer([dst.vr(b) for _, b in pairs], self.buf)
         self.interface = any(b.startswith("interface.") for _, b in pairs)
         self.from_feedthrough = any(a in src.feedthrough for a, b in pairs if not b.startswith("interface."))
+
+
+class _Inputs:
+    """Every link into one component: their buffers are slices of one, set in one call (``write``)."""
+
+    def __init__(self, src_dst_pairs, slaves, dst):
+        n = sum(len(p) for _, p in src_dst_pairs)
+        self.buf = np.zeros(n)
+        self.links, k = [], 0
+        for src, pairs in src_dst_pairs:
+            self.links.append(_Link(slaves[src], slaves[dst], pairs, self.buf[k:k + len(pairs)]))
+            k += len(pairs)
+        vrs = [slaves[dst].vr(b) for _, pairs in src_dst_pairs for _, b in pairs]
+        self.write = slaves[dst].writer(vrs, self.buf) if vrs else (lambda: None)
+
+
+def _merged_read(links):
+    """One read of the links' common source for all of them (one getReal through FMI)."""
+    if len(links) == 1:
+        return links[0].read
+    src = links[0].src
+    buf = np.zeros(sum(len(l.src_vrs) for l in links))
+    read = src.reader([vr for l in links for vr in l.src_vrs], buf)
+    parts, k = [], 0
+    for l in links:
+        parts.append((l.buf, buf[k:k + l.buf.size]))
+        k += l.buf.size
+
+    def move():
+        read()
+        for dst, part in parts:
+            dst[:] = part
+    return move
 
 
 class Master:
@@ -110,14 +145,38 @@ class Master:
             if is_coefficient_input(c.dst_var) and not use_coef:
                 continue
             pairs.setdefault((c.src, c.dst), []).append((c.src_var, c.dst_var))
-        self.links = [_Link(self.slaves[a], self.slaves[b], p) for (a, b), p in pairs.items()]
-        self.links_into = {n: [l for l in self.links if l.dst.name == n] for n in self.slaves}
+        self.inputs = {n: _Inputs([(a, p) for (a, b), p in pairs.items() if b == n], self.slaves, n) for n in self.slaves}
+        self.links = [l for n in self.slaves for l in self.inputs[n].links]
+        self.links_into = {n: self.inputs[n].links for n in self.slaves}
         names = list(self.slaves)
         # a component feeds through in this system if an output it passes on depends on its inputs
         ft = [n for n in names if any(l.from_feedthrough for l in self.links if l.src.name == n)]
         no_ft = [n for n in names if n not in ft]
         self.order = list(order or system.order or (ft + no_ft if self.method == "interface" else no_ft + ft))
         self._resolve_links = self._feedthrough_order()
+        self._sequential_plan = self._plan_sequential()
+        self._jacobi_reads = [_merged_read([l for l in self.links if l.src is s]) for s in self.slaves.values()
+                              if any(l.src is s for l in self.links)]
+
+    def _plan_sequential(self):
+        """Gauss-Seidel/interface steps as (reads, inputs, name) per component in ``order``: the reads its
+        inputs need, merged into an earlier read of the same source while that source neither stepped
+        nor had inputs set in between (its outputs cannot have changed: one getReal where there were
+        two), then its inputs set in one call."""
+        batches: dict[str, list] = {}  # source -> links of the read still open for it
+        plan = []
+        for n in self.order:
+            reads = []
+            for l in self.links_into[n]:
+                if l.src.name in batches:
+                    batches[l.src.name].append(l)
+                else:
+                    batches[l.src.name] = [l]
+                    reads.append(batches[l.src.name])
+            batches.pop(n, None)  # its inputs are set and it steps: later reads from it are new
+            plan.append((reads, self.inputs[n], n))
+        # the read functions are built once the batches are complete
+        return [([_merged_read(b) for b in reads], inp, n) for reads, inp, n in plan]
 
     def _feedthrough_order(self):
         """Links ordered so that a feedthrough component's outputs are read after its inputs were set."""
@@ -165,12 +224,12 @@ class Master:
     def _step_all(self, t, h):
         p = self.profile
         if self.method in ("gauss-seidel", "interface"):
-            for n in self.order:
+            for reads, inputs, n in self._sequential_plan:
                 if p:
                     t1 = _time.perf_counter()
-                for l in self.links_into[n]:
-                    l.read()
-                    l.write()
+                for read in reads:
+                    read()
+                inputs.write()
                 if p:
                     p["exchange"] += _time.perf_counter() - t1
                 self._do_step(n, t, h)
@@ -178,10 +237,10 @@ class Master:
         if p:
             t1 = _time.perf_counter()
         if self.method == "jacobi":
-            for l in self.links:
-                l.read()
-            for l in self.links:
-                l.write()
+            for read in self._jacobi_reads:
+                read()
+            for inp in self.inputs.values():
+                inp.write()
         else:
             self.resolve()
         if p:

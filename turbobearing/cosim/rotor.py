@@ -29,12 +29,13 @@ import numpy as np
 from turbobearing.bearings import coupling as C
 from turbobearing.cosim import interface_model as IM
 from turbobearing.cosim import modelparams as mp
-from turbobearing.cosim.stepping import advance, max_steps_var
+from turbobearing.cosim.stepping import advance, max_steps_var, new_jac_clock
 from turbobearing.cosim.component import Component, Var
 from turbobearing.errors import TurbobearingError
 from turbobearing.model.loader import parse_model
 from turbobearing.system import integrators as I
 from turbobearing.system.assembly import DEFAULT_MODES, AssembledSystem
+from turbobearing.system import rhs as R
 from turbobearing.system.rhs import sample
 
 _COEF = ("stiffness.xx", "stiffness.xy", "stiffness.yx", "stiffness.yy",
@@ -42,8 +43,8 @@ _COEF = ("stiffness.xx", "stiffness.xy", "stiffness.yx", "stiffness.yy",
 
 
 class RotorComponent(Component):
-    state_attributes = ("y", "h_int", "work", "h_last")
-    restore_attributes = ("y", "h_int", "h_last")
+    state_attributes = ("y", "h_int", "work", "h_last", "jac_clock")
+    restore_attributes = ("y", "h_int", "h_last", "jac_clock")
     outputs_in_init = True  # the bearings' start state is built from the shaft speed a host hands on
 
     def __init__(self, model_source: str):
@@ -123,9 +124,9 @@ class RotorComponent(Component):
         self.rtol = float(self.v[self.index["solver.rtol"]])
         self.max_steps = float(self.v[self.index["solver.max_steps"]])
         self.atol = sysm.atol(self.rtol)
-        self.views = [sysm.params_slice(b) for b in range(len(sysm.bearings))]
         rot = sysm.rotor
         self.jdof = [(rot.dof(b.node, "x"), rot.dof(b.node, "y")) for b in sysm.bearings]
+        self._index_maps()
         self.bout = np.zeros(sysm.bout_size)
         self.dy = np.zeros_like(self.y)
         names = [c for c, _ in sysm.channels()]
@@ -137,6 +138,7 @@ class RotorComponent(Component):
         # rosw keeps its Jacobian and factors across communication steps; they shape the next steps,
         # so they belong to the FMU state (exact rollback)
         self.work = I.new_rosw_work(self.y.size)
+        self.jac_clock = new_jac_clock()
         self.use_rosw = int(self.v[self.index["solver.integrator"]]) == 0
         # the interface signals' prediction: the rotor over its last step with the forces held, on a copy
         # of the run's integrator state (so it is a function of the FMU state, however often it is read)
@@ -144,43 +146,53 @@ class RotorComponent(Component):
         self.y_pred = np.zeros_like(self.y)
         self.work_pred = I.new_rosw_work(self.y.size)
         self.stats_pred = I.new_stats()
+        self.sig = np.zeros((len(self.stations), IM.N_SIGNALS))
+        self.if_vr_flat = np.concatenate(self.if_vrs)
         self._outputs(self.time)
 
     def _outputs(self, t: float) -> None:
         sample(t, self.y, self.system.S, self.dy, self.bout, self.row)
         self.v[self.row_vrs] = self.row[self.row_cols]
 
+    def _index_maps(self) -> None:
+        """Flat index maps of ``_hold_inputs``: which packed parameter (of ``InputForceBearing.set_coupling``'s
+        layout) takes which input (times a sign) and which journal state."""
+        sysm = self.system
+        n = sysm.n
+        poff = sysm.S[R.S_P + 1]  # offsets of each bearing's parameters in S[S_P]
+        dst, src, sign, dst_y, src_y = [], [], [], [], []
+        for b, s in enumerate(self.stations):
+            o = int(poff[b])
+            u = self.in_vrs[s]
+            # force, coefficients, friction torque; the housing takes the held force with opposite sign
+            for k, (c, i, sg) in enumerate([(C.C_FX, 0, 1.0), (C.C_FY, 1, 1.0)]
+                                           + [(C.C_KXX + j, 2 + j, 1.0) for j in range(8)]
+                                           + [(C.C_TZ, 10, 1.0), (C.C_HFX, 0, -1.0), (C.C_HFY, 1, -1.0)]):
+                dst.append(o + c)
+                src.append(int(u[i]))
+                sign.append(sg)
+            ix, iy = self.jdof[b]
+            dst_y += [o + C.C_X0, o + C.C_Y0, o + C.C_VX0, o + C.C_VY0]
+            src_y += [ix, iy, n + ix, n + iy]
+            sysm.S[R.S_P][o + C.C_HTZ] = 0.0
+        self._p_dst, self._p_src, self._p_sign = np.array(dst), np.array(src), np.array(sign)
+        self._p_dst_y, self._p_src_y = np.array(dst_y), np.array(src_y)
+        self._p_torque = int(poff[0]) + C.C_TZ  # the external torque enters once, at the first station
+
     def _hold_inputs(self) -> None:
         """Write the bearing inputs into the input-force bearings, linearised about the journals' current
-        position and velocity."""
-        y = self.y
-        n = self.system.n
-        v = self.v
-        torque_ext = v[self.vr_drive_torque]
-        for b, s in enumerate(self.stations):
-            u = v[self.in_vrs[s]]
-            ix, iy = self.jdof[b]
-            torque = u[10] + (torque_ext if b == 0 else 0.0)  # the external torque enters once
-            # InputForceBearing.set_coupling's layout, written in place (its checks: inputs are checked
-            # finite by the component; its array building costs 10 µs a call)
-            p = self.views[b]
-            p[C.C_FX] = u[0]
-            p[C.C_FY] = u[1]
-            p[C.C_KXX:C.C_CYY + 1] = u[2:10]
-            p[C.C_X0] = y[ix]
-            p[C.C_Y0] = y[iy]
-            p[C.C_VX0] = y[n + ix]
-            p[C.C_VY0] = y[n + iy]
-            p[C.C_TZ] = torque
-            p[C.C_HFX] = -u[0]
-            p[C.C_HFY] = -u[1]
-            p[C.C_HTZ] = 0.0
+        position and velocity (``InputForceBearing.set_coupling``'s layout, written in place through the
+        index maps: the inputs are checked finite by the component, and its array building costs 10 µs a call)."""
+        P = self.system.S[R.S_P]
+        P[self._p_dst] = self.v[self._p_src] * self._p_sign
+        P[self._p_dst_y] = self.y[self._p_src_y]
+        P[self._p_torque] += self.v[self.vr_drive_torque]
 
     def _step(self, t: float, h: float) -> None:
         y = self.y
         self._hold_inputs()
         self.h_int = advance(y, t, h, self.h_int, self.system.S, self.atol, self.rtol, self.bout, self.stats,
-                             self.work if self.use_rosw else None, "rotor", "", self.max_steps)
+                             self.work if self.use_rosw else None, "rotor", "", self.max_steps, self.jac_clock)
         self.h_last = h
         self._outputs(t + h)
 
@@ -196,7 +208,5 @@ class RotorComponent(Component):
                 a[...] = b
             advance(y_end, t, h, self.h_int, self.system.S, self.atol, self.rtol, self.bout, self.stats_pred,
                     self.work_pred if self.use_rosw else None, "rotor (interface prediction)", "", self.max_steps)
-        sig = np.zeros(IM.N_SIGNALS)
-        for b in range(len(self.stations)):
-            IM.station_interface(self.system, t, self.y, b, self.bout, sig, h, y_end)
-            self.v[self.if_vrs[b]] = sig
+        IM.interface_signals(self.system, t, self.y, self.bout, self.sig, h, y_end)
+        self.v[self.if_vr_flat] = self.sig.ravel()

@@ -32,12 +32,29 @@ def max_steps_var() -> Var:
 _NO_RECORD = (np.array([np.inf]), np.zeros(1), np.zeros((1, 1)))
 
 
-def advance(y, t, h, h_int, S, atol, rtol, bout, stats, work=None, what="component", hint="", max_steps=np.inf):
+# Simulated time a component's rosw Jacobian is kept across communication steps (``advance``'s ``jac_clock``).
+# rosw refreshes it every JAC_AGE internal steps, tuned for the monolithic run's steps of ~30-130 µs; a
+# bearing at 5 µs communication steps takes one internal step per call, so that rule renewed its
+# Jacobian every 15 µs of simulated time (15 kernel calls and 3 right-hand sides, about as much as the
+# step itself). Kept for 50 µs it is as fresh, in simulated time, as the monolithic run's.
+JAC_INTERVAL = 50e-6
+
+
+def new_jac_clock() -> np.ndarray:
+    """Simulated time since the Jacobian in a rosw work was computed (in an array: restored in place)."""
+    return np.zeros(1)
+
+
+def advance(y, t, h, h_int, S, atol, rtol, bout, stats, work=None, what="component", hint="", max_steps=np.inf,
+            jac_clock=None):
     """Integrate y from t to t + h (rosw keeping ``work`` across calls; dopri5 if ``work`` is None) in at
     most ``max_steps`` internal steps and return the first internal step for the next call: this call's
-    mean step (the last step, cut short to land on t + h, is often tiny and would make every call start small)."""
+    mean step (the last step, cut short to land on t + h, is often tiny and would make every call start small).
+    ``jac_clock`` (``new_jac_clock``): keep the Jacobian for ``JAC_INTERVAL`` of simulated time across calls
+    (rosw still renews it after a rejected step)."""
     t_end = t + h
     steps0 = stats[I.STAT_STEPS]
+    jacs0 = stats[I.STAT_NJAC]
     t_rec, rec_t, rec = _NO_RECORD
     args = (y, t, t_end, min(h_int, h), S, atol, rtol, h, np.inf, t_rec, rec_t, rec, bout, stats)
     stats[I.STAT_BUDGET] = max_steps
@@ -52,4 +69,11 @@ def advance(y, t, h, h_int, S, atol, rtol, bout, stats, work=None, what="compone
     if status == I.STATUS_NONFINITE or (status == I.STATUS_UNDERFLOW and t_end - tt > 1e-12 * max(1.0, abs(t_end))):
         cause = "non-finite state" if status == I.STATUS_NONFINITE else "step size underflow"
         raise TurbobearingError(f"{what}: internal integration failed at t = {tt:.9g} s ({cause}){hint}")
+    if jac_clock is not None and work is not None:
+        # a Jacobian made in this call is counted from the call's start (it is made at its first step
+        # unless a rejection renewed it later); rosw's age rule is overridden until the interval is over
+        jac_clock[0] = h if stats[I.STAT_NJAC] > jacs0 else jac_clock[0] + h
+        # the relative margin: a host's step sizes differ in their last bits (libcosim's from integer
+        # nanoseconds), and the count of steps to a renewal must not depend on that rounding
+        work[3][I.W_AGE] = float(I.JAC_AGE) if jac_clock[0] >= JAC_INTERVAL * (1.0 - 1e-9) else 0.0
     return 2.0 * h / max(stats[I.STAT_STEPS] - steps0, 1.0)
