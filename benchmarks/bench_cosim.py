@@ -8,8 +8,9 @@
    communication step, the largest deviation of the compressor-nose displacement from the monolithic
    reference (relative to the largest |x_ref|), the ring speed deviation and the dominant frequency of
    the nose motion; a run whose component refuses a step (journal outside the clearance) is unstable.
-2. ``--runup S`` (0 skips): run-up wall time, co-simulation (FMI and in process) against the monolithic
-   run-up, measured here, and where the microseconds of a communication step go. ``--fmi-calls S``: the
+2. ``--runup S`` (0 skips): the default run-up's first S s, the default coupling (interface, 5 µs) through
+   FMI and in process and TurbochargerSystem.fmu, against the monolithic run measured here: wall and CPU
+   time, ratios, where the microseconds of a communication step go. ``--fmi-calls S``: the
    interface coupling through FMI at 5 us, the master's direct library calls against FMPy's wrapper
    methods (the baseline), alternating in one process.
 3. ``--runup-accuracy S``: the first S s of the default run-up co-simulated with the interface coupling
@@ -202,22 +203,38 @@ def fmi_call_timing(model, fmus, duration, h=5e-6, repeats=3):
     print(f"ratio direct / wrappers: {best['direct calls'] / best['FMPy wrappers']:.3f}")
 
 
-def run_up_timing(model, fmus, duration):
-    """Wall time per communication step of the co-simulated run-up against the monolithic run."""
+def run_up_timing(model, fmus, duration, step=5e-6):
+    """Cost of the default co-simulated run-up's first ``duration`` s against the monolithic run (the one
+    of bench_system.py, thrust bearing included) in this process: wall and CPU time, ratios, µs per
+    communication step and where they go; the interface coupling at ``step`` through FMI and in process,
+    TurbochargerSystem.fmu at 100 µs. CPU time is the steadier figure on a shared machine."""
+    import os
+
     sysm = AssembledSystem(model)
     simulate(sysm, 0.002)  # warm
-    t0 = time.perf_counter()
+    cosimulate(model, fmus, 40 * step, step, "interface", None, record_every=10)  # load the FMUs' code
+    w0, c0 = time.perf_counter(), time.process_time()
     mono = simulate(sysm, duration)
-    t_mono = time.perf_counter() - t0
-    print(f"\n## run-up 20 krpm -> (5 s programme), first {duration:g} s")
-    print(f"monolithic: {t_mono:.2f} s wall, {mono.stats['steps']} steps, {mono.stats['wall_per_step_us']:.0f} us/step")
-    for inproc, method, h in ((False, "implicit", 1e-5), (True, "implicit", 1e-5), (False, "interface", 1e-5),
-                              (True, "interface", 1e-5), (False, "interface", 2e-5), (True, "interface", 2e-5)):
-        rec = cosimulate(model, fmus, duration, h, method, None, inprocess=inproc, record_every=10)
+    t_mono, c_mono = time.perf_counter() - w0, time.process_time() - c0
+    print(f"\n## run-up 20 krpm -> (5 s programme), first {duration:g} s (load average {os.getloadavg()[0]:.1f} on "
+          f"{os.cpu_count()} cores)")
+    print(f"monolithic: {t_mono:.2f} s wall, {c_mono:.2f} s CPU, {mono.stats['steps']} steps, "
+          f"{1e6 * c_mono / max(mono.stats['steps'], 1):.0f} us CPU/step")
+    print("| run | wall (s) | CPU (s) | ratio to monolithic (wall / CPU) | us per communication step (wall; CPU) | "
+          "where it goes (wall us/step) | 5 s run-up at this rate |")
+    print("|---|---|---|---|---|---|---|")
+    runs = ((f"interface {step * 1e6:g} us, FMI", dict(step=step, inprocess=False)),
+            (f"interface {step * 1e6:g} us, in process", dict(step=step, inprocess=True)),
+            ("TurbochargerSystem.fmu 100 us, FMI", dict(step=1e-4, inprocess=False, whole=True)))
+    for label, kw in runs:
+        c0 = time.process_time()
+        rec = cosimulate(model, fmus, duration, kw.pop("step"), "interface", None, record_every=10, **kw)
+        cpu = time.process_time() - c0 - rec.stats["init_s"]  # the start's CPU is about its wall time
         s = rec.stats
+        n = max(s["communication_steps"], 1)
         parts = ", ".join(f"{k[3:]} {v:.0f}" for k, v in s.items() if k.startswith("us_") and k != "us_per_step")
-        print(f"co-sim {method} {'in-process' if inproc else 'FMI'} h={h:g}: {s['wall_s']:.2f} s stepping "
-              f"(+{s['init_s']:.1f} s start), ratio {s['wall_s'] / t_mono:.1f}x; {s['us_per_step']:.0f} us/step ({parts})")
+        print(f"| {label} | {s['wall_s']:.2f} | {cpu:.2f} | {s['wall_s'] / t_mono:.2f}x / {cpu / c_mono:.2f}x | "
+              f"{s['us_per_step']:.0f}; {1e6 * cpu / n:.0f} | {parts} | {s['wall_s'] * 5.0 / duration:.0f} s |", flush=True)
 
 
 def window_deviations(a, b):

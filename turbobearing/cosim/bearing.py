@@ -30,7 +30,8 @@ from turbobearing.bearings.factory import build_bearing, build_bearings
 from turbobearing.bearings import interface as BI
 from turbobearing.bearings.interface import KIN_NAMES, N_KIN, N_KIN_RADIAL
 from turbobearing.bearings.linearisation import journal_coefficients
-from turbobearing.cosim.stepping import advance, max_steps_var, new_jac_clock
+from turbobearing.bearings import floating_ring as FR
+from turbobearing.cosim.stepping import advance, check_status, max_steps_var, new_jac_clock
 from turbobearing.cosim.component import Component, CosimInputError, Var, fmi_unit, selector
 from turbobearing.cosim import interface_model as IM
 from turbobearing.cosim import modelparams as mp
@@ -331,11 +332,11 @@ class BearingComponent(Component):
         self.at_start = not self.state_ready  # the first step: the state is the start (geometry messages)
         self.state_ready = True
         kin = self.v[self.kin_vrs]
-        self._geometry_check(kin)
         if self.radial:
             signals = self.v[self.if_vrs]
             if signals[IM.I_G:IM.I_G + 4].any():
                 return self._step_interface(t, h, kin, signals)
+        self._geometry_check(kin)
         full = self._full(kin)
         ext = self.ext
         for k in self.inputs:
@@ -363,15 +364,26 @@ class BearingComponent(Component):
                                   "an inverse mass (positive definite)")
         if signals[IM.I_HOR] < 0.0:
             raise CosimInputError(f"input {IM.HORIZON[0]} = {signals[IM.I_HOR]:.6g} s must be >= 0")
-        jm = self.jm
-        jm.start_step(t, kin, signals, self.y[2:])
-        self.h_if = advance(jm.y, t, h, self.h_if, jm.S, self.atol_if, self.rtol, jm.bout, self.stats, self.work_if,
-                            "bearing", "; the ring may be in hard contact", self.max_steps, self.jac_clock_if)
-        self.y[2:] = jm.y[jm.s0:]
-        self.y[1] = kin[4]
-        self.mean[:] = jm.mean_force(h)
-        self._end_kinematics(kin, h, jm.journal())
-        return self._end_outputs(jm.bout)
+        self._race_check(kin)
+        # kernel at the start inputs, journal model, integration, end state, mean force, end kinematics and
+        # outputs in one compiled call (interface_model.bearing_step); the checks' messages come from here
+        self.kin_eval[self.inputs_sel] = kin
+        code, tt, h_next = self.jm.step(t, h, self.h_if, signals, self.params, self.ws, self.y, self.kin_eval, self.dstate,
+                                        self.out, self.limit_outputs, self.atol_if, self.rtol, self.stats, self.work_if,
+                                        self.jac_clock_if, self.max_steps, self.mean)
+        if code in (IM.BAD_START, IM.GEOMETRY):  # nothing integrated: the outputs are those at the inputs
+            self.v[self.out_vrs] = self.out
+            self.stale[self.g_out] = False
+            self._geometry_check(kin)  # raises naming the inputs (or the start)
+            raise TurbobearingError(f"bearing: the inputs {dict(zip((KIN_NAMES[i] for i in self.inputs), kin.tolist()))} "
+                                    "are outside the bearing's geometry")
+        if code == IM.BAD_END:
+            bad = [n for n, x in zip(self.bearing.out_names, self.out) if not np.isfinite(x)]
+            raise TurbobearingError(f"bearing: output {bad[0]} is not finite at the end of the step")
+        check_status(code, t, h, tt, self.max_steps, "bearing", "; the ring may be in hard contact")
+        self.h_if = h_next
+        self.v[self.out_vrs] = self.out
+        return (self.g_out,)
 
     def _end_outputs(self, bout) -> tuple[int, ...]:
         """The outputs at the end of the step from the integrator's last evaluation (``bout``: the kernel's
@@ -385,14 +397,11 @@ class BearingComponent(Component):
         self.v[self.out_vrs] = out
         return (self.g_out,)
 
-    def _end_kinematics(self, kin, h, journal=None) -> None:
-        """The KIN vector at the end of a step: the positions moved on by their velocities, the journal's
-        (x, y, vx, vy) of the interface step's journal model if given."""
+    def _end_kinematics(self, kin, h) -> None:
+        """The KIN vector at the end of a step: the positions moved on by their velocities."""
         k = self._full(kin)
         for q, v in _MOTION:
             k[q] += k[v] * h
-        if journal is not None:
-            k[BI.KIN_JX], k[BI.KIN_JY], k[BI.KIN_JVX], k[BI.KIN_JVY] = journal
         self.kin_eval[:] = k
 
     def _outputs_at(self, kin) -> None:
@@ -406,9 +415,16 @@ class BearingComponent(Component):
             raise TurbobearingError(f"bearing: output {bad[0]} is not finite at the inputs "
                                     f"{dict(zip((KIN_NAMES[i] for i in self.inputs), kin.tolist()))}")
 
+    #: outputs that must stay below 1 at a step's start inputs (eccentricity ratios; ``_geometry_check``)
+    limit_outputs = np.zeros(0, dtype=np.int64)
+
     def _geometry_check(self, kin) -> None:
         """Raise CosimInputError naming the inputs if the kinematics are geometrically impossible."""
         self._outputs_at(kin)
+        self._race_check(kin)
+
+    def _race_check(self, kin) -> None:
+        """The part of ``_geometry_check`` that needs no kernel outputs (none by default)."""
 
 
 class FloatingRingComponent(BearingComponent):
@@ -418,13 +434,12 @@ class FloatingRingComponent(BearingComponent):
     fmu_name = "FloatingRingBearing"
     steady_start = " at the initial shaft speed"
     rest_start = "ring centred at the Petroff speed, films at supply temperature"
+    limit_outputs = np.array([FR.D_EPS_I, FR.D_EPS_O], dtype=np.int64)
 
     def _geometry_check(self, kin) -> None:
         # inner.eps / outer.eps of the kernel at the given inputs: >= 1 means a body outside its clearance
         self._outputs_at(kin)
-        from turbobearing.bearings.floating_ring import D_EPS_I, D_EPS_O
-
-        e_i, e_o = self.out[D_EPS_I], self.out[D_EPS_O]
+        e_i, e_o = self.out[FR.D_EPS_I], self.out[FR.D_EPS_O]
         if self.at_start and not (e_i < 1.0 and e_o < 1.0):
             self._check_start(kin, e_i, e_o)
         if not e_i < 1.0:
@@ -443,17 +458,15 @@ class FloatingRingComponent(BearingComponent):
         (the rest start under a large init.load sinks journal and ring into their films' asperities deeper
         than the clearance: tc-ffrb's turbine bearing under 1000 N, inner eccentricity ratio 1.019 with the
         journal where the start puts it); inputs that miss a good start are left to the caller's message."""
-        from turbobearing.bearings.floating_ring import D_EPS_I
-
         if self.start_journal is None:  # init.steady = 0: ring centred, films unloaded
             return
         if e_o < 1.0:  # the inner film: is it outside with the journal where the start puts it?
             k = self.kin_eval.copy()
             k[BI.KIN_JX], k[BI.KIN_JY] = self.start_journal
             self.bearing.kernel(self.params, self.ws, self.y[2:], k, self.dstate_fd, self.out_fd)
-            if self.out_fd[D_EPS_I] < 1.0:
+            if self.out_fd[FR.D_EPS_I] < 1.0:
                 return
-            what = (f"journal outside the inner clearance (eccentricity ratio {self.out_fd[D_EPS_I]:.4g} >= 1 with the "
+            what = (f"journal outside the inner clearance (eccentricity ratio {self.out_fd[FR.D_EPS_I]:.4g} >= 1 with the "
                     f"journal where the start puts it, ({self.start_journal[0]:.6g}, {self.start_journal[1]:.6g}) m)")
         else:  # the ring's position is the start's alone
             what = f"ring outside the outer clearance (eccentricity ratio {e_o:.4g} >= 1)"
@@ -475,9 +488,8 @@ class BallSFDComponent(BearingComponent):
     steady_start = " (ball set deflected, cartridge seated in the damper)"
     rest_start = "cartridge centred, journal on its axis"
 
-    def _geometry_check(self, kin) -> None:
+    def _race_check(self, kin) -> None:
         # the inner race may not move so far in the cartridge that the balls leave the grooves
-        self._outputs_at(kin)
         from turbobearing.bearings.ball_sfd import S_X, S_Y
 
         limit = self.bearing.spec.conformity_distance * np.cos(self.bearing.spec.contact_angle)

@@ -29,11 +29,17 @@ system of the bearing on its journal) and ``interface_signals`` (the rotor's sid
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numba import njit
 
+from turbobearing.bearings import interface as BI
+from turbobearing.bearings.dispatch import bearing_kernel
 from turbobearing.bearings.interface import OUT_FX, OUT_FY
+from turbobearing.cosim.stepping import NO_RECORD, completed, finish_call
 from turbobearing.speed_profile import SpeedProfile
+from turbobearing.system import integrators as I
 from turbobearing.system import rhs as R
 from turbobearing.system.assembly import pack_system, state_scales
 
@@ -107,6 +113,7 @@ class JournalModel:
         self.scal = self.S[R.S_SCAL]
         self.ext = self.S[R.S_EXT]
         self.s0 = int(soff[0])
+        self.kind = int(self.S[4][0])  # the bearing's kernel (dispatch.bearing_kernel)
         self.y = np.zeros(int(soff[-1]))
         self.bout = np.zeros(int(ooff[-1]))
 
@@ -121,24 +128,64 @@ class JournalModel:
         sc[self.s0:] = state_scales(self.bearing)
         return sc
 
-    def start_step(self, t, kin, signals, states):
-        """Set the model of the step from t: journal and housing kinematics ``kin`` (``KIN_NAMES``) from
-        the rotor and the host, the shaft speed held, the interface ``signals`` (``NAMES`` order), the
-        bearing ``states``."""
-        _start_step(self.S, self.y, self.s0, t, kin, signals, states)
-
-    def mean_force(self, h) -> tuple[float, float]:
-        n = N_LOCAL
-        return self.y[n + IMPX] / h, self.y[n + IMPY] / h
-
-    def journal(self):
-        """(x, y, vx, vy) of the local journal."""
-        n = N_LOCAL
-        y = self.y
-        return y[JX], y[JY], y[n + JX], y[n + JY]
+    def step(self, t, h, h_int, signals, p, ws, yb, kin, dstate, out, limits, atol, rtol, stats, work, jac_clock,
+             max_steps, mean):
+        """One communication step of the bearing (``bearing_step``, compiled whole): ``p``, ``ws`` the
+        bearing's parameters and workspace for the kernel at the start, ``yb`` the component's [φ, Ω,
+        bearing states], ``kin`` its KIN vector at the step's start inputs (left at the end kinematics),
+        ``out`` the kernel's outputs (left at the end), ``mean`` the step-mean force. Returns (code, t
+        reached, the next call's first internal step)."""
+        return bearing_step(self.kind, p, ws, yb, kin, dstate, out, limits, self.S, self.y, self.s0, t, h, h_int, signals,
+                            atol, rtol, self.bout, stats, *work, jac_clock, max_steps, *NO_RECORD, mean)
 
 
 RATE_STEP = 1e-9  # s: forward difference of a along the motion (unbalance turns by Ω·1e-9 rad)
+
+# codes of ``bearing_step`` besides the integrator's STATUS_*: the kernel's outputs at the step's start
+# inputs are not finite, or one of the ``limits`` outputs (eccentricity ratios) is not below 1 (nothing is
+# integrated); the outputs at the end are not finite
+BAD_START, GEOMETRY, BAD_END = -1, -2, -3
+
+
+@njit(cache=True)
+def bearing_step(kind, p, ws, yb, kin, dstate, out, limits, S, y, s0, t, h, h_int, sig, atol, rtol, bout, stats,
+                 jac, lu, piv, wst, ft, jac_clock, max_steps, t_rec, rec_t, rec, mean):
+    """A bearing's interface-coupling step compiled whole (one call instead of a kernel, the model's set-up,
+    the integrator and the end's bookkeeping from Python): the kernel at the start inputs (checked), the
+    local journal model of the step (``_start_step``), rosw with its Jacobian kept (``finish_call``), then
+    the bearing states, the step-mean force, the end kinematics (journal of the local model, housing moved
+    on by its velocity) and the kernel's outputs there (the integrator's last evaluation)."""
+    states = yb[2:]
+    bearing_kernel(kind, p, ws, states, kin, dstate, out)
+    for i in range(out.size):
+        if not math.isfinite(out[i]):
+            return BAD_START, t, h_int
+    for i in limits:
+        if not out[i] < 1.0:
+            return GEOMETRY, t, h_int
+    _start_step(S, y, s0, t, kin, sig, states)
+    steps0 = stats[I.STAT_STEPS]
+    jacs0 = stats[I.STAT_NJAC]
+    stats[I.STAT_BUDGET] = max_steps
+    tt, _, _, status = I.rosw_work(y, t, t + h, min(h_int, h), S, atol, rtol, h, np.inf, t_rec, rec_t, rec, bout, stats,
+                                   jac, lu, piv, wst, ft)
+    stats[I.STAT_BUDGET] = np.inf
+    if not (status == I.STATUS_DONE or (status == I.STATUS_UNDERFLOW and completed(t + h, tt))):
+        return status, tt, h_int
+    h_next = finish_call(stats, steps0, jacs0, h, jac_clock, wst, True)
+    n = N_LOCAL
+    yb[1] = kin[BI.KIN_OMEGA]
+    yb[2:] = y[s0:]
+    mean[0] = y[n + IMPX] / h
+    mean[1] = y[n + IMPY] / h
+    kin[BI.KIN_JX], kin[BI.KIN_JY], kin[BI.KIN_JVX], kin[BI.KIN_JVY] = y[JX], y[JY], y[n + JX], y[n + JY]
+    kin[BI.KIN_HX] += kin[BI.KIN_HVX] * h
+    kin[BI.KIN_HY] += kin[BI.KIN_HVY] * h
+    for i in range(out.size):
+        out[i] = bout[i]
+        if not math.isfinite(out[i]):
+            return BAD_END, tt, h_next
+    return I.STATUS_DONE, tt, h_next
 
 
 @njit(cache=True)
