@@ -7,8 +7,6 @@ that must not (so the comparison can fail).
 
 from __future__ import annotations
 
-import dataclasses
-import math
 import sys
 from pathlib import Path
 
@@ -29,13 +27,11 @@ RPM, T = 20000.0, 0.02
 
 
 @pytest.fixture(scope="module")
-def setup(fmus):
-    model = load_model("tc-ffrb")
-    w = RPM * math.pi / 30
-    prof = dataclasses.replace(model.operation, speed_start=w, speed_end=w, duration=1.0)
+def setup(fmus, ffrb_reference):
     # the decomposed system has no axial kinds (no FMU yet): the reference is the model without them
-    ref = simulate(AssembledSystem(model.without_axial(), prof), T, rtol=1e-6, sample_rate=200e3)
-    return model, fmus, ref
+    rpm, duration, ref = ffrb_reference
+    assert (rpm, duration) == (RPM, T)
+    return load_model("tc-ffrb"), fmus, ref
 
 
 def _compare(rec, ref):

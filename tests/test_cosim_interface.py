@@ -25,7 +25,6 @@ from turbobearing.cosim.run import cosimulate, operation_values  # noqa: E402
 from turbobearing.model.loader import load_model  # noqa: E402
 from turbobearing.system import rhs as R  # noqa: E402
 from turbobearing.system.assembly import AssembledSystem  # noqa: E402
-from turbobearing.system.simulate import simulate  # noqa: E402
 
 RPM, T = 20000.0, 0.02
 
@@ -82,10 +81,9 @@ def test_local_model_reproduces_the_journal_acceleration_and_its_rate(model):
 
 
 @pytest.fixture(scope="module")
-def setup(model, fmus):
-    w = RPM * math.pi / 30
-    prof = dataclasses.replace(model.operation, speed_start=w, speed_end=w, duration=1.0)
-    ref = simulate(AssembledSystem(model.without_axial(), prof), T, rtol=1e-6, sample_rate=200e3)
+def setup(fmus, ffrb_reference):
+    rpm, duration, ref = ffrb_reference
+    assert (rpm, duration) == (RPM, T)
     return fmus, ref
 
 

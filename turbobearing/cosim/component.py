@@ -48,6 +48,7 @@ class _Access(NamedTuple):
     """What a list of value references touches (cached per list: hosts ask for the same lists)."""
 
     vrs: np.ndarray
+    sel: object  # vrs as a slice where they are a run (``selector``), else vrs
     groups: tuple[int, ...]  # lazily refreshed output groups among them
     any_input: bool
     first_output: int  # first output among them, -1 if none
@@ -182,7 +183,7 @@ class Component:
         if acc.first_parameter >= 0 and self.initialized:
             raise CosimUsageError(f"parameter {self.vars[acc.first_parameter].name} is fixed after the "
                                   "initialisation mode: set it before exitInitializationMode")
-        self.write(acc.vrs, values, acc.any_input)
+        self.write(acc.sel, values, acc.any_input)
 
     def access(self, vrs, type_name: str | None = None) -> _Access:
         """What ``vrs`` touch, kept per list of value references (an FMI host asks for the same lists
@@ -201,7 +202,7 @@ class Component:
             def first(mask):
                 hit = np.flatnonzero(mask[arr])
                 return int(arr[hit[0]]) if hit.size else -1
-            acc = self._access_cache[key] = _Access(arr, self.groups_of(arr), bool(self.is_input[arr].any()),
+            acc = self._access_cache[key] = _Access(arr, selector(arr), self.groups_of(arr), bool(self.is_input[arr].any()),
                                                     first(self.is_output), first(self.is_parameter),
                                                     first(self.is_integer), first(~self.is_integer))
         if type_name == "Real" and acc.first_integer >= 0:
@@ -210,8 +211,8 @@ class Component:
             raise CosimUsageError(f"{self.vars[acc.first_real].name} is a Real variable (use the Real functions)")
         return acc
 
-    def write(self, vrs: np.ndarray, values, any_input: bool) -> None:
-        """``set`` with the value references as an array and whether one of them is an input known."""
+    def write(self, vrs, values, any_input: bool) -> None:
+        """``set`` with the value references (an array or a ``selector``) and whether one of them is an input known."""
         self.v[vrs] = values
         self.was_set[vrs] = True
         if any_input:
@@ -228,14 +229,15 @@ class Component:
 
     def get(self, vrs, type_name: str | None = None) -> list[float]:
         acc = self.access(vrs, type_name)
-        return self.read(acc.vrs, acc.groups).tolist()
+        return self.read(acc.sel, acc.groups).tolist()
 
     def groups_of(self, vrs: np.ndarray) -> tuple[int, ...]:
         """The lazily refreshed output groups among ``vrs`` (a reader computes them once)."""
         return tuple(int(g) for g in np.unique(self.group_of[vrs]) if g >= 0)
 
-    def read(self, vrs: np.ndarray, groups: tuple[int, ...]) -> np.ndarray:
-        """Values of ``vrs`` (``groups``: their ``groups_of``), stale groups refreshed first."""
+    def read(self, vrs, groups: tuple[int, ...]) -> np.ndarray:
+        """Values of ``vrs`` (an array or a ``selector``; ``groups``: their ``groups_of``), stale groups
+        refreshed first."""
         if not self.initialized and self.in_init and self.outputs_in_init:
             self._build_in_init()
         if self.initialized:

@@ -31,7 +31,6 @@ from turbobearing.cosim import interface_model as IM
 from turbobearing.cosim import modelparams as mp
 from turbobearing.cosim.stepping import advance, max_steps_var, new_jac_clock
 from turbobearing.cosim.component import Component, Var
-from turbobearing.errors import TurbobearingError
 from turbobearing.model.loader import parse_model
 from turbobearing.system import integrators as I
 from turbobearing.system.assembly import DEFAULT_MODES, AssembledSystem

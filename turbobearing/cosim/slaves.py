@@ -18,6 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
+from turbobearing.cosim.component import selector
 from turbobearing.cosim.pythonfmu_exit import guard_pythonfmu_exit
 from turbobearing.errors import TurbobearingError
 
@@ -285,9 +286,10 @@ class InprocSlave:
         c = self.c
         vrs = np.asarray(vrs, dtype=np.int64)
         groups = c.groups_of(vrs)
+        sel = selector(vrs)
 
         def read():
-            buf[:] = c.read(vrs, groups)
+            buf[:] = c.read(sel, groups)
         return read
 
     def writer(self, vrs, buf):
@@ -295,7 +297,7 @@ class InprocSlave:
         acc = c.access(vrs)
         if acc.first_output >= 0:
             raise CosimError(f"{self.name}: {c.vars[acc.first_output].name} is an output: it cannot be connected as an input")
-        return lambda: c.write(acc.vrs, buf, acc.any_input)
+        return lambda: c.write(acc.sel, buf, acc.any_input)
 
     def do_step(self, t, h):
         self.time = t

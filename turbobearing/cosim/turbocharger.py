@@ -25,7 +25,6 @@ import numpy as np
 from turbobearing.cosim import modelparams as mp
 from turbobearing.cosim.stepping import advance, max_steps_var
 from turbobearing.cosim.component import Component, Var, fmi_unit
-from turbobearing.errors import TurbobearingError
 from turbobearing.model.loader import parse_model
 from turbobearing.system import integrators as I
 from turbobearing.system import rhs as R
