@@ -8,7 +8,7 @@ point; the compiled integrator then takes the rotor across the step with F = F0 
 With K = C = 0 (coefficients not connected) that is the plain zero-order hold of the force.
 
 For the interface coupling the rotor also gives, per station, the journal as its bearing sees the rotor
-(``<station>.interface.*``, ``interface_model.station_interface``), computed when read: it then holds the
+(``<station>.interface.*``, ``interface_model.interface_signals``), computed when read: it then holds the
 bearings' step-mean forces (``force_mean.*`` connected to ``<station>.force.*``), and predicts its own
 motion over its last step with the forces held (on a separate integrator state).
 
