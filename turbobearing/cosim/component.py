@@ -48,6 +48,7 @@ class _Access(NamedTuple):
     """What a list of value references touches (cached per list: hosts ask for the same lists)."""
 
     vrs: np.ndarray
+    sel: object  # vrs as a slice where they are a run (``selector``), else vrs
     groups: tuple[int, ...]  # lazily refreshed output groups among them
     any_input: bool
     first_output: int  # first output among them, -1 if none
@@ -85,6 +86,15 @@ class Var:
 
 #: journal, ring, housing and output-point displacements are µm-scale: FMI nominal of variables in m
 NOMINAL_LENGTH = 1e-5
+
+
+def selector(index):
+    """``index`` (value references) as a slice if it is a run of consecutive ones: reading ``v[slice]`` is a
+    view and costs a fifth of a fancy index, and the per-step paths do it dozens of times."""
+    idx = np.asarray(index, dtype=np.int64)
+    if idx.size and np.array_equal(idx, np.arange(idx[0], idx[0] + idx.size)):
+        return slice(int(idx[0]), int(idx[0]) + idx.size)
+    return idx
 
 
 class Component:
@@ -151,6 +161,9 @@ class Component:
         self._checked_outputs = np.array([i for i in self.output_vrs
                                           if self.group_of[i] < 0 or self.group_of[i] in self.checked_groups],
                                          dtype=np.int64)
+        self._checked_sel = selector(self._checked_outputs)
+        self._input_sel = selector(self.input_vrs)
+        self._required_sel = selector(self.required_inputs)
 
     def vr(self, name: str) -> int:
         try:
@@ -170,7 +183,7 @@ class Component:
         if acc.first_parameter >= 0 and self.initialized:
             raise CosimUsageError(f"parameter {self.vars[acc.first_parameter].name} is fixed after the "
                                   "initialisation mode: set it before exitInitializationMode")
-        self.write(acc.vrs, values, acc.any_input)
+        self.write(acc.sel, values, acc.any_input)
 
     def access(self, vrs, type_name: str | None = None) -> _Access:
         """What ``vrs`` touch, kept per list of value references (an FMI host asks for the same lists
@@ -189,7 +202,7 @@ class Component:
             def first(mask):
                 hit = np.flatnonzero(mask[arr])
                 return int(arr[hit[0]]) if hit.size else -1
-            acc = self._access_cache[key] = _Access(arr, self.groups_of(arr), bool(self.is_input[arr].any()),
+            acc = self._access_cache[key] = _Access(arr, selector(arr), self.groups_of(arr), bool(self.is_input[arr].any()),
                                                     first(self.is_output), first(self.is_parameter),
                                                     first(self.is_integer), first(~self.is_integer))
         if type_name == "Real" and acc.first_integer >= 0:
@@ -198,27 +211,33 @@ class Component:
             raise CosimUsageError(f"{self.vars[acc.first_real].name} is a Real variable (use the Real functions)")
         return acc
 
-    def write(self, vrs: np.ndarray, values, any_input: bool) -> None:
-        """``set`` with the value references as an array and whether one of them is an input known."""
+    def write(self, vrs, values, any_input: bool) -> None:
+        """``set`` with the value references (an array or a ``selector``) and whether one of them is an input known."""
         self.v[vrs] = values
         self.was_set[vrs] = True
         if any_input:
             self._inputs_changed()
 
     def _inputs_changed(self) -> None:
+        """A host wrote an input: every lazy output group is stale (subclasses also take the inputs in)."""
+        self._state_changed()
+
+    def _state_changed(self) -> None:
+        """The state moved (a step, a rollback): every lazy output group is stale."""
         for g in range(self._n_groups):
             self.stale[g] = True
 
     def get(self, vrs, type_name: str | None = None) -> list[float]:
         acc = self.access(vrs, type_name)
-        return self.read(acc.vrs, acc.groups).tolist()
+        return self.read(acc.sel, acc.groups).tolist()
 
     def groups_of(self, vrs: np.ndarray) -> tuple[int, ...]:
         """The lazily refreshed output groups among ``vrs`` (a reader computes them once)."""
         return tuple(int(g) for g in np.unique(self.group_of[vrs]) if g >= 0)
 
-    def read(self, vrs: np.ndarray, groups: tuple[int, ...]) -> np.ndarray:
-        """Values of ``vrs`` (``groups``: their ``groups_of``), stale groups refreshed first."""
+    def read(self, vrs, groups: tuple[int, ...]) -> np.ndarray:
+        """Values of ``vrs`` (an array or a ``selector``; ``groups``: their ``groups_of``), stale groups
+        refreshed first."""
         if not self.initialized and self.in_init and self.outputs_in_init:
             self._build_in_init()
         if self.initialized:
@@ -231,7 +250,7 @@ class Component:
 
     def _check_finite_inputs(self) -> None:
         vals = self.v[self.input_vrs]
-        if not np.isfinite(vals).all():
+        if not math.isfinite(vals.sum()) and not np.isfinite(vals).all():
             i = self.input_vrs[np.argmax(~np.isfinite(vals))]
             raise CosimInputError(f"input {self.vars[i].name} = {self.v[i]} is not finite")
 
@@ -278,12 +297,14 @@ class Component:
         self._inputs_changed()
 
     def check_inputs(self) -> None:
-        # vectorised: this runs every communication step
-        unset = ~self.was_set[self.required_inputs]
-        if unset.any():
+        # this runs every communication step: a sum is finite unless some input is not (or it overflows,
+        # which the exact test then tells apart)
+        if not self.was_set[self._required_sel].all():
+            unset = ~self.was_set[self.required_inputs]
             i = self.required_inputs[np.argmax(unset)]
             raise CosimUsageError(f"required input {self.vars[i].name} was never set by the host (is it connected?)")
-        self._check_finite_inputs()
+        if not math.isfinite(self.v[self._input_sel].sum()):
+            self._check_finite_inputs()
 
     def step(self, t: float, h: float) -> None:
         if not self.initialized:
@@ -295,20 +316,22 @@ class Component:
         self.check_inputs()
         saved = self._save_for_step()
         try:
-            self._step(float(t), float(h))
+            fresh = self._step(float(t), float(h)) or ()
             # outputs must be finite: refresh the cheap groups now (the rest is checked when read)
             for g in self.checked_groups:
                 self._refresh(g)
-            vals = self.v[self._checked_outputs]
-            if not np.isfinite(vals).all():
+            vals = self.v[self._checked_sel]
+            if not math.isfinite(vals.sum()) and not np.isfinite(vals).all():
                 i = self._checked_outputs[np.argmax(~np.isfinite(vals))]
                 raise TurbobearingError(f"output {self.vars[i].name} became {self.v[i]} at t = {t + h:.9g} s")
         except BaseException:
             self._restore_after_step(saved)
             raise
         self.time = t + h
-        self._inputs_changed()
+        self._state_changed()
         for g in self.checked_groups:
+            self.stale[g] = False
+        for g in fresh:  # groups the step itself left at the end of the step
             self.stale[g] = False
 
     def _save_for_step(self):
@@ -326,7 +349,7 @@ class Component:
                 cur[...] = x  # in place: packed systems hold views of some arrays
             else:
                 setattr(self, n, x)
-        self._inputs_changed()
+        self._state_changed()
 
     # ------------------------------------------------------------------ state
     def layout(self) -> list:
@@ -365,7 +388,8 @@ class Component:
     def _initialize(self) -> None:
         raise NotImplementedError
 
-    def _step(self, t: float, h: float) -> None:
+    def _step(self, t: float, h: float):
+        """Advance from t to t + h; may return the lazy output groups it left at the end of the step."""
         raise NotImplementedError
 
     def _refresh(self, group: int) -> None:
