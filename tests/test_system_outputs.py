@@ -46,8 +46,8 @@ def test_every_recorded_channel_matches_radau(whirl_window):
         if not np.all(np.isfinite(b)):
             continue  # h_min/sigma of a smooth film is inf in both
         scale = np.abs(b).max()
-        if scale == 0.0:
-            assert np.abs(a).max() == 0.0, name
+        if scale < 1e-10:  # zero to rounding in SI (e.g. the thrust collar's journal.vz ~1e-14 m/s here)
+            assert np.abs(a).max() < 1e-10, name
             continue
         err = np.abs(a - b).max() / scale
         if err > 0.1:
