@@ -47,6 +47,7 @@ from turbobearing.bearings.ball_contact import (
 from turbobearing.bearings.interface import (
     BALL_SFD, KIN_HVX, KIN_HVY, KIN_HVZ, KIN_HX, KIN_HY, KIN_HZ, KIN_JVX, KIN_JVY, KIN_JVZ, KIN_JX, KIN_JY, KIN_JZ,
     KIN_OMEGA, N_FORCE, OUT_FX, OUT_FY, OUT_FZ, OUT_HFX, OUT_HFY, OUT_HFZ, OUT_HTZ, OUT_MX, OUT_MY, OUT_TZ, Bearing,
+    SteadyState,
 )
 from turbobearing.bearings.specs import BallSFDSpec
 from turbobearing.film import outputs as fo
@@ -627,27 +628,7 @@ class BallSFDBearing(Bearing):
         return self.outputs_dict(self.evaluate(state, kin)[1])
 
 
-class BallSteadyState:
-    """Steady operating point of a ball bearing under a constant journal load: the ball set's deflection
-    and the cartridge resting in its damper (a squeeze film carries no static load: the cartridge sits on
-    the damper's asperity contact, flagged, until the rotor's whirl lifts it)."""
-
-    def __init__(self, bearing, state, kin, out, load):
-        self.bearing = bearing
-        self.state = state
-        self.kinematics = kin
-        self.out = out
-        self.load = load
-
-    @property
-    def journal(self):
-        return self.kinematics[KIN_JX], self.kinematics[KIN_JY]
-
-    def outputs(self) -> dict[str, float]:
-        return self.bearing.outputs_dict(self.out)
-
-
-def steady_state(bearing: BallSFDBearing, load, speed, housing=(0.0, 0.0), tol=1e-10, z=0.0) -> BallSteadyState:
+def steady_state(bearing: BallSFDBearing, load, speed, housing=(0.0, 0.0), tol=1e-10, z=0.0) -> SteadyState:
     """Journal and cartridge positions at which the bearing carries a constant ``load`` (N, (Wx, Wy), the
     force the rotor puts on the journal) at shaft ``speed`` (rad/s), cage at angle 0.
 
@@ -712,4 +693,4 @@ def steady_state(bearing: BallSFDBearing, load, speed, housing=(0.0, 0.0), tol=1
     st[S_X], st[S_Y] = hx + c * u[0], hy + c * u[1]
     kin = kinematics((st[S_X] + e[0], st[S_Y] + e[1], 0.0, 0.0), speed, (hx, hy, 0.0, 0.0), ax)
     _, out = bearing.evaluate(st, kin, ws)
-    return BallSteadyState(bearing, st, kin, out, (wx, wy))
+    return SteadyState(bearing, st, kin, out, (wx, wy))

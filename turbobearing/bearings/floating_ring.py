@@ -32,7 +32,7 @@ from numba import njit
 from turbobearing.bearings import ffrb_thermal as th_
 from turbobearing.bearings.interface import (
     FLOATING_RING, KIN_HVX, KIN_HVY, KIN_HX, KIN_HY, KIN_JVX, KIN_JVY, KIN_JX, KIN_JY, KIN_OMEGA,
-    OUT_FX, OUT_FY, OUT_FZ, OUT_HFX, OUT_HFY, OUT_HFZ, OUT_HTZ, OUT_TZ, N_FORCE, Bearing, kinematics,
+    OUT_FX, OUT_FY, OUT_FZ, OUT_HFX, OUT_HFY, OUT_HFZ, OUT_HTZ, OUT_TZ, N_FORCE, Bearing, SteadyState, kinematics,
 )
 from turbobearing.bearings.specs import FloatingRingSpec
 from turbobearing.errors import ParameterError, TurbobearingError
@@ -592,24 +592,6 @@ def rest_state(bearing: FloatingRingBearing, load, housing=(0.0, 0.0)):
     state[S_X], state[S_Y] = hx + e_o * c_o * d_o[0], hy + e_o * c_o * d_o[1]
     state[S_W] = 0.0
     return state, (state[S_X] + e_i * c_i * d_i[0], state[S_Y] + e_i * c_i * d_i[1])
-
-
-class SteadyState:
-    """Steady operating point of a floating-ring bearing under a constant journal load."""
-
-    def __init__(self, bearing, state, kin, out, load):
-        self.bearing = bearing
-        self.state = state
-        self.kinematics = kin
-        self.out = out
-        self.load = load
-
-    @property
-    def journal(self):
-        return self.kinematics[KIN_JX], self.kinematics[KIN_JY]
-
-    def outputs(self) -> dict[str, float]:
-        return self.bearing.outputs_dict(self.out)
 
 
 def steady_state(bearing: FloatingRingBearing, load, speed, housing=(0.0, 0.0), tol=1e-10):

@@ -55,6 +55,27 @@ def kinematics(journal=(0.0, 0.0, 0.0, 0.0), speed=0.0, housing=(0.0, 0.0, 0.0, 
     return kin
 
 
+class SteadyState:
+    """A bearing's steady operating point under a constant journal load, as its kind's ``steady_state``
+    solved it: the bearing's states, the kinematics (journal position, speed, housing) and the outputs
+    there. (For a ball bearing on its damper the cartridge rests on the damper's asperity contact,
+    flagged: a squeeze film carries no static load.)"""
+
+    def __init__(self, bearing, state, kin, out, load):
+        self.bearing = bearing
+        self.state = state
+        self.kinematics = kin
+        self.out = out
+        self.load = load
+
+    @property
+    def journal(self):
+        return self.kinematics[KIN_JX], self.kinematics[KIN_JY]
+
+    def outputs(self) -> dict[str, float]:
+        return self.bearing.outputs_dict(self.out)
+
+
 class Bearing:
     """Base of the bearing objects: packed parameters, states, a Python-level call of the kernel.
 
