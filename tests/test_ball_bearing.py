@@ -151,6 +151,47 @@ def test_lost_contact_gives_zero_force_and_flags_never_nan(tc_ball):
     assert np.all(np.isfinite(b.evaluate(state, kinematics((0.0, -2e-6, 0.0, 0.0), 0.0))[1]))
 
 
+def test_analytic_partials_match_central_differences_of_the_kernel(pair):
+    """``ball_sfd_partials`` (the system Jacobian's ball-bearing block) against central differences of
+    the kernel, in an off-centre, moving, axially shifted state at 30 krpm: each entry to 1 % or to 1 %
+    of the row's largest effect of a typical change (1 µm, 1 cm/s, 1 rad). What it leaves out (the
+    dashpots' change with load, the cage speed, the friction torque) is small beside that."""
+    from turbobearing.bearings.interface import FORCE_NAMES, N_FORCE, N_KIN, OUT_FX, OUT_FY, OUT_FZ
+
+    w = 30000 * RPM
+    for b in pair:
+        ns = b.n_states
+        st = b.axial_start_state(0.0, w)
+        st[[B.S_X, B.S_Y, B.S_VX, B.S_VY, B.S_CAGE, B.S_VZ]] = 3e-6, -20e-6, 0.01, -0.02, 0.3, 0.005
+        kin = kinematics((5e-6, -22e-6, 0.02, 0.01), w, axial=(2e-6, 0.003, 0.0, 0.0))
+        ws = b.workspace()
+        jac = np.zeros((ns + N_FORCE, N_KIN + ns))
+        ds, out = np.zeros(ns), np.zeros(b.n_out)
+        B.ball_sfd_partials(b.params, ws, st, kin, ds, out, jac)
+        ds_k, out_k = b.evaluate(st, kin, ws)
+        assert np.array_equal(ds, ds_k) and np.array_equal(out, out_k)
+        cols = [0, 1, 2, 3, 9, 10] + [N_KIN + k for k in range(ns)]  # journal x, y, vx, vy, z, vz; states
+        names = ["journal.x", "journal.y", "journal.vx", "journal.vy", "journal.z", "journal.vz", *b.state_names]
+        typical = np.array([1.0 if n == "cage.angle" else 1e-2 if ".v" in n else 1e-6 for n in names])
+        rows = [B.S_X, B.S_Y, B.S_VX, B.S_VY, B.S_Z, B.S_VZ] + [ns + k for k in (OUT_FX, OUT_FY, OUT_FZ)]
+        diff = np.zeros((ns + N_FORCE, len(cols)))
+        for i, c in enumerate(cols):
+            h = 1e-3 * typical[i] if names[i] == "cage.angle" else 1e-6 * typical[i]
+            for sign in (1.0, -1.0):
+                s2, k2 = st.copy(), kin.copy()
+                if c >= N_KIN:
+                    s2[c - N_KIN] += sign * h
+                else:
+                    k2[c] += sign * h
+                d2, o2 = b.evaluate(s2, k2, ws)
+                diff[:, i] += sign * np.concatenate([d2, o2[:N_FORCE]]) / (2 * h)
+        for r in rows:
+            effect = np.abs(diff[r] * typical).max()
+            for i, c in enumerate(cols):
+                label = f"{b.name}: d({(b.state_names + FORCE_NAMES)[r]})/d({names[i]})"
+                assert jac[r, c] == pytest.approx(diff[r, i], rel=1e-2, abs=1e-2 * effect / typical[i]), label
+
+
 def test_steady_state_carries_the_load_and_seats_the_cartridge(pair):
     b = pair[0]
     ss = B.steady_state(b, (0.0, -30.0), 30000 * RPM)

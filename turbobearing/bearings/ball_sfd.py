@@ -46,7 +46,7 @@ from turbobearing.bearings.ball_contact import (
 )
 from turbobearing.bearings.interface import (
     BALL_SFD, KIN_HVX, KIN_HVY, KIN_HVZ, KIN_HX, KIN_HY, KIN_HZ, KIN_JVX, KIN_JVY, KIN_JVZ, KIN_JX, KIN_JY, KIN_JZ,
-    KIN_OMEGA, N_FORCE, OUT_FX, OUT_FY, OUT_FZ, OUT_HFX, OUT_HFY, OUT_HFZ, OUT_HTZ, OUT_MX, OUT_MY, OUT_TZ, Bearing,
+    KIN_OMEGA, N_FORCE, N_KIN, OUT_FX, OUT_FY, OUT_FZ, OUT_HFX, OUT_HFY, OUT_HFZ, OUT_HTZ, OUT_MX, OUT_MY, OUT_TZ, Bearing,
     SteadyState,
 )
 from turbobearing.bearings.specs import BallSFDSpec
@@ -277,6 +277,28 @@ def _fold(out, con, s):
 
 @njit(cache=True)
 def ball_sfd_kernel(p, ws, state, kin, dstate, out):
+    _ball_sfd(p, ws, state, kin, dstate, out, None)
+
+
+@njit(cache=True)
+def ball_sfd_partials(p, ws, state, kin, dstate, out, jac):
+    """The kernel plus its partial derivatives (``interface.partials`` layout): jac[r, c], rows the
+    states' derivatives then the N_FORCE force outputs, columns the KIN inputs then the states.
+
+    Analytic where the force is stiff: each ball's contact pair is the series stiffness
+    S = H_i (H_i + H_o)⁻¹ H_o of its two Hertz contacts (H the Hessian of a contact's elastic energy in
+    the ball's plane; the massless ball's equilibrium eliminated by the implicit-function theorem), the
+    ball set's rotation with the cage, the EHL dashpots, the axial stop and the damper's axial shear; the
+    damper film by differences of its kernel. Left out (zero), as a W-method allows: how the EHL damping
+    coefficients, the cage speed and the friction torque vary with the states."""
+    for r in range(jac.shape[0]):
+        for c in range(jac.shape[1]):
+            jac[r, c] = 0.0
+    _ball_sfd(p, ws, state, kin, dstate, out, jac)
+
+
+@njit(cache=True)
+def _ball_sfd(p, ws, state, kin, dstate, out, jac):
     z = int(p[P_Z])
     d = p[P_D]
     dm = p[P_DM]
@@ -316,6 +338,16 @@ def ball_sfd_kernel(p, ws, state, kin, dstate, out):
     n_i = 0
     n_o = 0
     xb = np.empty(2)
+    if jac is not None:
+        # d(journal fx, fy, f_axial) / d(ex, ey, δa): the balls' series stiffness (the cartridge's is its
+        # negative); by the cage angle (journal, cartridge); by (evx, evy, δa') (journal, cartridge)
+        kj = np.zeros((3, 3))
+        tj = np.zeros(3)
+        tc = np.zeros(3)
+        cj = np.zeros((3, 3))
+        cc = np.zeros((3, 3))
+        gi_v = np.empty(3)
+        go_v = np.empty(3)
     con_i = np.empty(N_RQ)
     con_o = np.empty(N_RQ)
     theta = state[S_CAGE]
@@ -361,6 +393,11 @@ def ball_sfd_kernel(p, ws, state, kin, dstate, out):
             fd = c_eq * ((evx * cp + evy * sp) * ca_i + dav * sa_i)
             qi_t = max(qi + fd, 0.0)
             qo_t = max(qo + fd, 0.0)
+            if jac is not None:
+                if qi_t > 0.0:
+                    _ball_partials(p, qi, qo, di, do, sa_i, ca_i, sa_o, ca_o, cp, sp, -ex * sp + ey * cp,
+                                   c_eq * ca_i * (evy * cp - evx * sp), qi_t, qo_t, c_eq, kj, tj, tc, cj, cc,
+                                   gi_v, go_v)
         elif qo > 0.0:
             n_o += 1
         fr = -qi_t * ca_i
@@ -429,6 +466,130 @@ def ball_sfd_kernel(p, ws, state, kin, dstate, out):
     out[D_BPOWER] = power
     out[D_POWER] = power + ff[fo.POWER]
     out[D_UNLOADED] = z - n_i
+    if jac is not None:
+        _fill_partials(p, ws, state, kin, z, m, sgn, pen, eps, kj, tj, tc, cj, cc, ff, jac)
+
+
+@njit(cache=True)
+def _ball_partials(p, qi, qo, di, do, sa_i, ca_i, sa_o, ca_o, cp, sp, r_theta, fd_theta, qi_t, qo_t, c_eq,
+                   kj, tj, tc, cj, cc, gi_v, go_v):
+    """Add one loaded ball's partial derivatives to the accumulators of ``_ball_sfd`` (r_θ = ∂A_r/∂θ,
+    fd_θ = ∂f_d/∂θ of its EHL damping force)."""
+    # Hessians of the contacts' energies in the ball's plane (axial, radial): H = (Q/L)(I − n nᵀ) + Q' n nᵀ
+    li = di + p[P_RGI]
+    lo = do + p[P_RGO]
+    g_i = qi / li
+    g_o = qo / lo
+    dq_i = 1.5 * p[P_K_I] * math.sqrt(di)
+    dq_o = 1.5 * p[P_K_O] * math.sqrt(do) if do > 0.0 else 0.0
+    hi00 = g_i + (dq_i - g_i) * sa_i * sa_i
+    hi01 = (dq_i - g_i) * sa_i * ca_i
+    hi11 = g_i + (dq_i - g_i) * ca_i * ca_i
+    ho00 = g_o + (dq_o - g_o) * sa_o * sa_o
+    ho01 = (dq_o - g_o) * sa_o * ca_o
+    ho11 = g_o + (dq_o - g_o) * ca_o * ca_o
+    # S = H_i (H_i + H_o)⁻¹ H_o: dF = S dA for the force F the inner race puts on the ball (and, the ball
+    # massless, the ball on the outer race), A the inner groove centre
+    h00 = hi00 + ho00
+    h01 = hi01 + ho01
+    h11 = hi11 + ho11
+    det = h00 * h11 - h01 * h01
+    if not det > 0.0:
+        return
+    m00 = (h11 * ho00 - h01 * ho01) / det  # (H_i + H_o)⁻¹ H_o
+    m01 = (h11 * ho01 - h01 * ho11) / det
+    m10 = (-h01 * ho00 + h00 * ho01) / det
+    m11 = (-h01 * ho01 + h00 * ho11) / det
+    s00 = hi00 * m00 + hi01 * m10
+    s01 = hi00 * m01 + hi01 * m11
+    s10 = hi01 * m00 + hi11 * m10
+    s11 = hi01 * m01 + hi11 * m11
+    # the journal's force (fx, fy, f_axial) = −(F_r cp, F_r sp, F_a); dA = (dδa, cp dex + sp dey + r_θ dθ)
+    ur = (cp, sp)
+    for r in range(2):
+        kj[r, 0] -= s11 * ur[r] * cp
+        kj[r, 1] -= s11 * ur[r] * sp
+        kj[r, 2] -= s10 * ur[r]
+    kj[2, 0] -= s01 * cp
+    kj[2, 1] -= s01 * sp
+    kj[2, 2] -= s00
+    # the cage angle turns the ball's plane: the load's change plus the rotation of its radial direction
+    f_ri = qi_t * ca_i
+    f_ro = qo_t * ca_o
+    tj[0] += -s11 * r_theta * cp + f_ri * sp - fd_theta * ca_i * cp
+    tj[1] += -s11 * r_theta * sp - f_ri * cp - fd_theta * ca_i * sp
+    tj[2] += -s01 * r_theta - fd_theta * sa_i
+    tc[0] += s11 * r_theta * cp - f_ro * sp + fd_theta * ca_o * cp
+    tc[1] += s11 * r_theta * sp + f_ro * cp + fd_theta * ca_o * sp
+    tc[2] += s01 * r_theta + fd_theta * sa_o
+    # EHL dashpots: fd = c_eq g_i·(evx, evy, δa'), along −n_i on the journal, +n_o on the cartridge
+    gi_v[0] = ca_i * cp
+    gi_v[1] = ca_i * sp
+    gi_v[2] = sa_i
+    go_v[0] = ca_o * cp
+    go_v[1] = ca_o * sp
+    go_v[2] = sa_o
+    for r in range(3):
+        for c in range(3):
+            cj[r, c] -= c_eq * gi_v[r] * gi_v[c]
+            cc[r, c] += c_eq * go_v[r] * gi_v[c]
+
+
+@njit(cache=True)
+def _fill_partials(p, ws, state, kin, z, m, sgn, pen, eps, kj, tj, tc, cj, cc, ff, jac):
+    """Write the accumulated partials into jac (``ball_sfd_partials``), the damper film by forward
+    differences of its kernel (steps as ``system.jacobian``'s: 1e-7 of 1 µm or 1 µm at 2 kHz)."""
+    ns = len(STATE_NAMES)
+    kx = (KIN_JX, KIN_JY, KIN_JZ)
+    kv = (KIN_JVX, KIN_JVY, KIN_JVZ)
+    sx = (S_X, S_Y, S_Z)
+    sv = (S_VX, S_VY, S_VZ)
+    sg = (1.0, 1.0, sgn)  # d(ex, ey, δa)/d(journal x, y, z); the cartridge's with the opposite sign
+    rows_j = (ns + OUT_FX, ns + OUT_FY, ns + OUT_FZ)
+    rows_c = (S_VX, S_VY, S_VZ)
+    og = (1.0, 1.0, sgn)  # the axial rows: out[OUT_FZ] = sgn f_axial, m dvz = sgn (Σ F_o,a − F_stop)
+    for r in range(3):
+        for c in range(3):
+            kjc = kj[r, c] * sg[c] * og[r]
+            jac[rows_j[r], kx[c]] += kjc
+            jac[rows_j[r], N_KIN + sx[c]] -= kjc
+            jac[rows_c[r], kx[c]] -= kjc / m
+            jac[rows_c[r], N_KIN + sx[c]] += kjc / m
+            cjc = cj[r, c] * sg[c] * og[r]
+            ccc = cc[r, c] * sg[c] * og[r] / m
+            jac[rows_j[r], kv[c]] += cjc
+            jac[rows_j[r], N_KIN + sv[c]] -= cjc
+            jac[rows_c[r], kv[c]] += ccc
+            jac[rows_c[r], N_KIN + sv[c]] -= ccc
+        jac[rows_j[r], N_KIN + S_CAGE] += tj[r] * og[r]
+        jac[rows_c[r], N_KIN + S_CAGE] += tc[r] * og[r] / m
+    for k in range(3):
+        jac[sx[k], N_KIN + sv[k]] = 1.0
+    # the axial stop (Hertz, K s^1.5) and the damper film's axial shear
+    if pen > 0.0:
+        jac[S_VZ, N_KIN + S_Z] -= 1.5 * p[P_STOP_K] * math.sqrt(pen) / m
+    jac[S_VZ, N_KIN + S_VZ] -= p[P_AXDRAG] / math.sqrt(1.0 - eps * eps) / m
+    # the damper film on the cartridge, by differences
+    doff = int(p[P_DOFF])
+    prm = p[doff:doff + int(p[P_DLEN])]
+    wsd = ws[2 * z:]
+    fp = np.empty(fo.N_OUT)
+    arg = np.empty(4)
+    arg[0] = state[S_X] - kin[KIN_HX]
+    arg[1] = state[S_Y] - kin[KIN_HY]
+    arg[2] = state[S_VX] - kin[KIN_HVX]
+    arg[3] = state[S_VY] - kin[KIN_HVY]
+    cols = (S_X, S_Y, S_VX, S_VY)
+    for k in range(4):
+        scale = 1e-6 if k < 2 else 1e-6 * 2.0 * math.pi * 2000.0
+        h = 1e-7 * max(abs(arg[k]), scale)
+        a0 = arg[k]
+        arg[k] = a0 + h
+        film_kernel(int(p[P_DMODEL]), arg[0], arg[1], arg[2], arg[3], 0.0, 0.0,
+                    p[P_DD], p[P_DL], p[P_DC], p[P_DMU], p[P_PS], prm, wsd, fp)
+        arg[k] = a0
+        jac[S_VX, N_KIN + cols[k]] += (fp[fo.FX] - ff[fo.FX]) / (h * m)
+        jac[S_VY, N_KIN + cols[k]] += (fp[fo.FY] - ff[fo.FY]) / (h * m)
 
 
 @njit(cache=True)

@@ -11,6 +11,13 @@ A bearing sits between a journal (a rotor node) and a housing. Its compiled kern
 ``dstate`` written: time derivatives of ``state``
 ``out``    written: forces in the OUT_* layout below, then the kind's diagnostics
 
+A kind may also offer its partial derivatives (``dispatch.bearing_partials``) ::
+
+    partials(p, ws, state, kin, dstate, out, jac) -> None
+
+the kernel's call plus ``jac`` (ns + N_FORCE, N_KIN + ns): jac[r, c] = ∂(dstate, out[:N_FORCE])_r / ∂(kin, state)_c.
+The system's Jacobian uses them in place of differencing the kernel once per journal coordinate and state.
+
 All vectors are inertial x (horizontal), y (vertical, gravity along −y), z the rotor axis. Forces and
 torques are those acting ON the journal and ON the housing. Every kernel writes every OUT_* entry (a radial
 bearing writes 0 to the axial ones, an axial bearing 0 to the lateral ones).
