@@ -6,11 +6,13 @@ full right-hand side was two thirds of all right-hand-side evaluations. Here
 
 * the rotor block is exact: at a given speed Ω and acceleration Ω̇ the rotor is linear,
   ∂q̈/∂q = −(M⁻¹K + Ω² M⁻¹K_spin + Ω̇ M⁻¹G), ∂q̈/∂q̇ = −(M⁻¹C + Ω M⁻¹G), ∂q̇/∂q̇ = I;
-* each bearing's part is forward differences of its kernel alone, perturbing its journal (x, y, vx, vy
-  of a radial bearing, z, vz of an axial one) and its own states (one kernel call each instead of a whole right-hand side), with the journal force
-  entering through M⁻¹ and, for a controller drive, the friction torque through Ω̇;
+* each bearing's part is its kind's own partial derivatives where it has them (``dispatch.bearing_partials``:
+  the ball bearing's contacts, analytic), else forward differences of its kernel alone, perturbing its
+  journal (x, y, vx, vy of a radial bearing, z, vz of an axial one) and its own states (one kernel call
+  each instead of a whole right-hand side), with the journal force entering through M⁻¹ and, for a
+  controller drive, the friction torque through Ω̇;
 * the two drive columns (φ, Ω: unbalance, gyroscopics, film speeds) are differences of the whole
-  right-hand side.
+  right-hand side under a controller drive, zero under a prescribed one.
 
 The first n rows are exactly [0 I 0] (q̇ = v), which ``system.linalg`` uses to halve the rotor's share of
 the linear systems. Perturbations are scaled by each state's typical size (atol / rtol), as before.
@@ -23,9 +25,9 @@ import math
 import numpy as np
 from numba import njit
 
-from turbobearing.bearings.dispatch import bearing_kernel
+from turbobearing.bearings.dispatch import bearing_kernel, bearing_partials
 from turbobearing.bearings.interface import (
-    KIN_JVX, KIN_JVY, KIN_JVZ, KIN_JX, KIN_JY, KIN_JZ, N_KIN, OUT_FX, OUT_FY, OUT_FZ, OUT_MX, OUT_MY, OUT_TZ,
+    KIN_JVX, KIN_JVY, KIN_JVZ, KIN_JX, KIN_JY, KIN_JZ, N_FORCE, N_KIN, OUT_FX, OUT_FY, OUT_FZ, OUT_MX, OUT_MY, OUT_TZ,
 )
 from turbobearing.system.rhs import (
     BDOF_RX, BDOF_RY, BDOF_X, BDOF_Y, BDOF_Z, DRIVE_CONTROLLER, SC_DRIVE, SC_IP, SC_N, SC_NB, bearing_kinematics, rhs,
@@ -46,10 +48,14 @@ def jacobian(t, y, f0, S, atol, rtol, bout, jac):
     N = y.size
     jac[:, :] = 0.0
 
-    # drive columns through the whole right-hand side
+    # drive columns through the whole right-hand side (a prescribed drive's are zero: the right-hand side
+    # takes angle and speed from the programme, not from y)
     yp = y.copy()
     fp = np.empty(N)
+    controller = scal[SC_DRIVE] == DRIVE_CONTROLLER
     for j in (2 * n, 2 * n + 1):
+        if not controller:
+            break
         d = _fd_step(y, j, atol, rtol)
         yp[j] = y[j] + d
         rhs(t, yp, S, fp, bout)
@@ -72,7 +78,6 @@ def jacobian(t, y, f0, S, atol, rtol, bout, jac):
             jac[n + i, n + j] = -(AC[i, j] + om * AG[i, j])
 
     # how q̈ changes with Ω̇ (unbalance and the Ω̇ G q term), for the friction torque of a controller drive
-    controller = scal[SC_DRIVE] == DRIVE_CONTROLLER
     ip = scal[SC_IP]
     g_omd = np.zeros(n)
     if controller and n > 0:
@@ -88,6 +93,7 @@ def jacobian(t, y, f0, S, atol, rtol, bout, jac):
     kin = np.zeros(N_KIN)
     kp = np.zeros(N_KIN)
     kvars = np.zeros((6, 2), dtype=np.int64)
+    part = np.empty((0, 0))
     calls = 0
     for b in range(nb):
         s0 = soff[b]
@@ -101,8 +107,14 @@ def jacobian(t, y, f0, S, atol, rtol, bout, jac):
         out0 = np.empty(no)
         ds = np.empty(ns)
         out = np.empty(no)
+        gds = np.empty(ns)  # ∂(dstate)/∂(one variable) and ∂(forces)/∂(it)
+        gf = np.empty(N_FORCE)
         bearing_kinematics(b, t, y, om, n, bdof, ext, kin)
-        bearing_kernel(bkind[b], p, ws, st, kin, ds0, out0)
+        if part.shape != (ns + N_FORCE, N_KIN + ns):
+            part = np.empty((ns + N_FORCE, N_KIN + ns))
+        analytic = bearing_partials(bkind[b], p, ws, st, kin, ds0, out0, part)
+        if not analytic:
+            bearing_kernel(bkind[b], p, ws, st, kin, ds0, out0)
         calls += 1
         ix = bdof[b, BDOF_X]
         iy = bdof[b, BDOF_Y]
@@ -123,43 +135,52 @@ def jacobian(t, y, f0, S, atol, rtol, bout, jac):
             kvars[nk + 1, 0], kvars[nk + 1, 1] = KIN_JVZ, n + iz
             nk += 2
         for v in range(nk + ns):
-            kp[:] = kin
-            if v < nk:
-                col = kvars[v, 1]
+            col = kvars[v, 1] if v < nk else s0 + v - nk
+            if analytic:  # the kind's own partial derivatives
+                pc = kvars[v, 0] if v < nk else N_KIN + v - nk
+                for r in range(ns):
+                    gds[r] = part[r, pc]
+                for r in range(N_FORCE):
+                    gf[r] = part[ns + r, pc]
+            else:  # a forward difference of the kernel
+                kp[:] = kin
                 d = _fd_step(y, col, atol, rtol)
-                kp[kvars[v, 0]] = kin[kvars[v, 0]] + d
-                bearing_kernel(bkind[b], p, ws, st, kp, ds, out)
-            else:
-                k = v - nk
-                col = s0 + k
-                d = _fd_step(y, col, atol, rtol)
-                st[k] = y[col] + d
-                bearing_kernel(bkind[b], p, ws, st, kin, ds, out)
-                st[k] = y[col]
-            calls += 1
+                if v < nk:
+                    kp[kvars[v, 0]] = kin[kvars[v, 0]] + d
+                    bearing_kernel(bkind[b], p, ws, st, kp, ds, out)
+                else:
+                    k = v - nk
+                    st[k] = y[col] + d
+                    bearing_kernel(bkind[b], p, ws, st, kin, ds, out)
+                    st[k] = y[col]
+                calls += 1
+                for r in range(ns):
+                    gds[r] = (ds[r] - ds0[r]) / d
+                for r in range(N_FORCE):
+                    gf[r] = (out[r] - out0[r]) / d
             for r in range(ns):
-                jac[s0 + r, col] += (ds[r] - ds0[r]) / d
+                jac[s0 + r, col] += gds[r]
             if n > 0:
-                dw = (out[OUT_TZ] - out0[OUT_TZ]) / (d * ip) if controller else 0.0
+                dw = gf[OUT_TZ] / ip if controller else 0.0
                 if ix >= 0:
-                    dfx = (out[OUT_FX] - out0[OUT_FX]) / d
-                    dfy = (out[OUT_FY] - out0[OUT_FY]) / d
-                    dmx = (out[OUT_MX] - out0[OUT_MX]) / d if irx >= 0 else 0.0
-                    dmy = (out[OUT_MY] - out0[OUT_MY]) / d if irx >= 0 else 0.0
+                    dfx = gf[OUT_FX]
+                    dfy = gf[OUT_FY]
+                    dmx = gf[OUT_MX] if irx >= 0 else 0.0
+                    dmy = gf[OUT_MY] if irx >= 0 else 0.0
                     for i in range(n):
                         a = Minv[i, ix] * dfx + Minv[i, iy] * dfy
                         if irx >= 0:
                             a += Minv[i, irx] * dmx + Minv[i, iry] * dmy
                         jac[n + i, col] += a
                 if iz >= 0:
-                    dfz = (out[OUT_FZ] - out0[OUT_FZ]) / d
+                    dfz = gf[OUT_FZ]
                     for i in range(n):
                         jac[n + i, col] += Minv[i, iz] * dfz
                 if controller:
                     for i in range(n):
                         jac[n + i, col] += g_omd[i] * dw
             if controller:
-                jac[2 * n + 1, col] += (out[OUT_TZ] - out0[OUT_TZ]) / (d * ip)
+                jac[2 * n + 1, col] += gf[OUT_TZ] / ip
     return calls
 
 
