@@ -158,7 +158,8 @@ def ball_equilibrium(a1, a2, rg_i, rg_o, k_i, k_o, fc, x):
             x[1] = xo2
     x0 = x[0]
     x1 = x[1]
-    e0 = _ball_energy(x0, x1, a1, a2, rg_i, rg_o, k_i, k_o, fc)
+    e0 = 0.0
+    e_known = False  # U at (x0, x1), evaluated only when a line search needs it
     for _ in range(NEWTON_MAX):
         p0 = a1 - x0
         p1 = a2 - x1
@@ -180,14 +181,18 @@ def ball_equilibrium(a1, a2, rg_i, rg_o, k_i, k_o, fc, x):
         if not det > 0.0:  # out of contact (a far warm start): back to the seat, where both touch
             x0 = 0.0
             x1 = xo2
-            e0 = _ball_energy(x0, x1, a1, a2, rg_i, rg_o, k_i, k_o, fc)
+            e_known = False
             continue
         s0 = (h11 * f0 - h01 * f1) / det
         s1 = (-h01 * f0 + h00 * f1) / det
         sn = abs(s0) + abs(s1)
         if sn <= 1e-18:
             break
-        if sn > 1e-11:  # outside the quadratic range: backtrack until U falls (Armijo)
+        # a step small beside both deflections is in Newton's quadratic range (the Hessian, ~ δ^0.5,
+        # changes by ~ s/2δ over it): taken whole; a larger one backtracks until U falls (Armijo)
+        if sn > 0.1 * min(li - rg_i, lo - rg_o):
+            if not e_known:
+                e0 = _ball_energy(x0, x1, a1, a2, rg_i, rg_o, k_i, k_o, fc)
             slope = -(f0 * s0 + f1 * s1)
             step = 1.0
             for _k in range(40):
@@ -198,8 +203,9 @@ def ball_equilibrium(a1, a2, rg_i, rg_o, k_i, k_o, fc, x):
             s0 *= step
             s1 *= step
             e0 = e1
+            e_known = True
         else:
-            e0 = _ball_energy(x0 + s0, x1 + s1, a1, a2, rg_i, rg_o, k_i, k_o, fc)
+            e_known = False
         x0 += s0
         x1 += s1
         # quadratic convergence: the error after a step s is ~ |s|² / δ, below 1e-17 m once |s| < 1e-12 m
