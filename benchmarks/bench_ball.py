@@ -51,8 +51,9 @@ def runup(model, duration):
 
     p = model.operation
     prof = type(p).runup(p.speed_start, p.speed_start + (p.speed_end - p.speed_start) * duration / p.duration, duration)
-    t = time.perf_counter()
+    t, c = time.perf_counter(), time.process_time()
     rec = simulate(AssembledSystem(model, prof), duration, progress=None)
+    rec.stats["cpu_s"] = time.process_time() - c  # less sensitive than wall time to the other users' load
     return time.perf_counter() - t, rec.stats
 
 
@@ -87,7 +88,7 @@ def main(argv=None):
     if a.runup > 0:
         runup(model, 0.002)  # compile and warm the integrator
         wall, st = runup(model, a.runup)
-        print(f"run-up {a.runup:g} s of 10 -> 50 krpm: {wall:.1f} s wall, {st['steps']} steps ({st['rejected']} rejected), "
+        print(f"run-up {a.runup:g} s of 10 -> 50 krpm: {wall:.1f} s wall ({st['cpu_s']:.1f} s CPU), {st['steps']} steps ({st['rejected']} rejected), "
               f"{st['rhs_evaluations']} rhs, {st['jacobians']} Jacobians, {1e6 * wall / st['steps']:.0f} us/step "
               f"(load average now {os.getloadavg()[0]:.1f})")
     if a.cosim > 0:
