@@ -45,6 +45,24 @@ def _steady_journal(model="tc-ffrb", index=0, rpm=20000.0) -> tuple[float, float
 
 
 @pytest.fixture(scope="session")
+def ffrb_reference():
+    """The co-simulation tests' monolithic reference: tc-ffrb without its axial kinds (the decomposed system
+    has none yet) at a constant 20 krpm for 20 ms, rosw at rtol 1e-6, sampled at 200 kHz; returns
+    (rpm, duration, record)."""
+    import dataclasses
+
+    from turbobearing.model.loader import load_model
+    from turbobearing.system.assembly import AssembledSystem
+    from turbobearing.system.simulate import simulate
+
+    rpm, duration = 20000.0, 0.02
+    model = load_model("tc-ffrb")
+    w = rpm * math.pi / 30
+    prof = dataclasses.replace(model.operation, speed_start=w, speed_end=w, duration=1.0)
+    return rpm, duration, simulate(AssembledSystem(model.without_axial(), prof), duration, rtol=1e-6, sample_rate=200e3)
+
+
+@pytest.fixture(scope="session")
 def steady_journal():
     """``steady_journal(model="tc-ffrb", index=0, rpm=20000.0)`` -> (x, y) of that bearing's journal at
     its FMU's steady start."""
@@ -110,11 +128,21 @@ class Fmi2Instance:
     def step(self, t, h) -> int:
         return self.dll.fmi2DoStep(self.c, float(t), float(h), 1)
 
+    def set_integer(self, values: dict) -> int:
+        import ctypes
+        arr, n = self._vrs(values)
+        return self.dll.fmi2SetInteger(self.c, arr, n, (ctypes.c_int * n)(*[int(v) for v in values.values()]))
+
     def init(self, params: dict | None = None) -> int:
+        """Initialise with ``params`` set in initialisation mode (Integer parameters by fmi2SetInteger)."""
         self.dll.fmi2SetupExperiment(self.c, 0, 0.0, 0.0, 0, 0.0)
         self.dll.fmi2EnterInitializationMode(self.c)
         if params:
-            assert self.set(params) == 0
+            types = {v.name: v.type for v in self.md.modelVariables}
+            ints = {k: v for k, v in params.items() if types.get(k) == "Integer"}
+            reals = {k: v for k, v in params.items() if k not in ints}
+            assert not reals or self.set(reals) == 0
+            assert not ints or self.set_integer(ints) == 0
         return self.dll.fmi2ExitInitializationMode(self.c)
 
     def free(self):

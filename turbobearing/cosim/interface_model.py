@@ -24,16 +24,22 @@ the same step (Gauss–Seidel, bearings first), so the momentum the journal exch
 sides. The bearing's journal is set back to the rotor's at every communication point.
 
 This module holds both halves of that one model: ``JournalModel`` (the bearing's side: the compiled
-system of the bearing on its journal) and ``station_interface`` (the rotor's side: a, ȧ, G, L_K, L_C).
+system of the bearing on its journal) and ``interface_signals`` (the rotor's side: a, ȧ, G, L_K, L_C).
 """
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numba import njit
 
+from turbobearing.bearings import interface as BI
+from turbobearing.bearings.dispatch import bearing_kernel
 from turbobearing.bearings.interface import OUT_FX, OUT_FY
+from turbobearing.cosim.stepping import NO_RECORD, completed, finish_call
 from turbobearing.speed_profile import SpeedProfile
+from turbobearing.system import integrators as I
 from turbobearing.system import rhs as R
 from turbobearing.system.assembly import pack_system, state_scales
 
@@ -107,6 +113,7 @@ class JournalModel:
         self.scal = self.S[R.S_SCAL]
         self.ext = self.S[R.S_EXT]
         self.s0 = int(soff[0])
+        self.kind = int(self.S[4][0])  # the bearing's kernel (dispatch.bearing_kernel)
         self.y = np.zeros(int(soff[-1]))
         self.bout = np.zeros(int(ooff[-1]))
 
@@ -121,35 +128,73 @@ class JournalModel:
         sc[self.s0:] = state_scales(self.bearing)
         return sc
 
-    def start_step(self, t, kin, signals, states):
-        """Set the model of the step from t: journal and housing kinematics ``kin`` (``KIN_NAMES``) from
-        the rotor and the host, the shaft speed held, the interface ``signals`` (``NAMES`` order), the
-        bearing ``states``."""
-        _start_step(self.S, self.y, self.s0, t, kin, signals, states)
-
-    def mean_force(self, h) -> tuple[float, float]:
-        n = N_LOCAL
-        return self.y[n + IMPX] / h, self.y[n + IMPY] / h
-
-    def journal(self):
-        """(x, y, vx, vy) of the local journal."""
-        n = N_LOCAL
-        y = self.y
-        return y[JX], y[JY], y[n + JX], y[n + JY]
+    def step(self, t, h, h_int, signals, p, ws, yb, kin, dstate, out, limits, atol, rtol, stats, work, jac_clock,
+             max_steps, mean):
+        """One communication step of the bearing (``bearing_step``, compiled whole): ``p``, ``ws`` the
+        bearing's parameters and workspace for the kernel at the start, ``yb`` the component's [φ, Ω,
+        bearing states], ``kin`` its KIN vector at the step's start inputs (left at the end kinematics),
+        ``out`` the kernel's outputs (left at the end), ``mean`` the step-mean force. Returns (code, t
+        reached, the next call's first internal step)."""
+        return bearing_step(self.kind, p, ws, yb, kin, dstate, out, limits, self.S, self.y, self.s0, t, h, h_int, signals,
+                            atol, rtol, self.bout, stats, *work, jac_clock, max_steps, *NO_RECORD, mean)
 
 
 RATE_STEP = 1e-9  # s: forward difference of a along the motion (unbalance turns by Ω·1e-9 rad)
 
+# codes of ``bearing_step`` besides the integrator's STATUS_*: the kernel's outputs at the step's start
+# inputs are not finite, or one of the ``limits`` outputs (eccentricity ratios) is not below 1 (nothing is
+# integrated); the outputs at the end are not finite
+BAD_START, GEOMETRY, BAD_END = -1, -2, -3
+
 
 @njit(cache=True)
-def _rest(t, y, S, b, o, dy, bout, lk, lc):
-    """a of station b at (t, y), with lk, lc filled; dy is left holding the state derivative."""
+def bearing_step(kind, p, ws, yb, kin, dstate, out, limits, S, y, s0, t, h, h_int, sig, atol, rtol, bout, stats,
+                 jac, lu, piv, wst, ft, jac_clock, max_steps, t_rec, rec_t, rec, mean):
+    """A bearing's interface-coupling step compiled whole (one call instead of a kernel, the model's set-up,
+    the integrator and the end's bookkeeping from Python): the kernel at the start inputs (checked), the
+    local journal model of the step (``_start_step``), rosw with its Jacobian kept (``finish_call``), then
+    the bearing states, the step-mean force, the end kinematics (journal of the local model, housing moved
+    on by its velocity) and the kernel's outputs there (the integrator's last evaluation)."""
+    states = yb[2:]
+    bearing_kernel(kind, p, ws, states, kin, dstate, out)
+    for i in range(out.size):
+        if not math.isfinite(out[i]):
+            return BAD_START, t, h_int
+    for i in limits:
+        if not out[i] < 1.0:
+            return GEOMETRY, t, h_int
+    _start_step(S, y, s0, t, kin, sig, states)
+    steps0 = stats[I.STAT_STEPS]
+    jacs0 = stats[I.STAT_NJAC]
+    stats[I.STAT_BUDGET] = max_steps
+    tt, _, _, status = I.rosw_work(y, t, t + h, min(h_int, h), S, atol, rtol, h, np.inf, t_rec, rec_t, rec, bout, stats,
+                                   jac, lu, piv, wst, ft)
+    stats[I.STAT_BUDGET] = np.inf
+    if not (status == I.STATUS_DONE or (status == I.STATUS_UNDERFLOW and completed(t + h, tt))):
+        return status, tt, h_int
+    h_next = finish_call(stats, steps0, jacs0, h, jac_clock, wst, True)
+    n = N_LOCAL
+    yb[1] = kin[BI.KIN_OMEGA]
+    yb[2:] = y[s0:]
+    mean[0] = y[n + IMPX] / h
+    mean[1] = y[n + IMPY] / h
+    kin[BI.KIN_JX], kin[BI.KIN_JY], kin[BI.KIN_JVX], kin[BI.KIN_JVY] = y[JX], y[JY], y[n + JX], y[n + JY]
+    kin[BI.KIN_HX] += kin[BI.KIN_HVX] * h
+    kin[BI.KIN_HY] += kin[BI.KIN_HVY] * h
+    for i in range(out.size):
+        out[i] = bout[i]
+        if not math.isfinite(out[i]):
+            return BAD_END, tt, h_next
+    return I.STATUS_DONE, tt, h_next
+
+
+@njit(cache=True)
+def _accel(y, S, b, o, dy, bout, lk, lc):
+    """a of station b from the right-hand side's derivative dy and outputs bout at y, with lk, lc filled."""
     A, Minv, bdof = S[0], S[1], S[3]
     n = int(S[R.S_SCAL][R.SC_N])
-    R.rhs(t, y, S, dy, bout)
     om = dy[2 * n]  # the angle's rate is the speed, prescribed or a state
     omd = dy[2 * n + 1]
-    ix, iy = bdof[b, 0], bdof[b, 1]
     f = (bout[o + OUT_FX], bout[o + OUT_FY])
     a = np.zeros(2)
     for i in range(2):
@@ -165,22 +210,40 @@ def _rest(t, y, S, b, o, dy, bout, lk, lc):
 
 
 @njit(cache=True)
-def _station(t, y, S, b, o, dy, y1, bout, out):
+def _signals(t, y, S, ooff, dy, dy1, y1, bout, bout1, out, horizon, y_end):
+    """Fill out[b] (``NAMES`` order) for every station b: one compiled call, three right-hand sides (at
+    t, at t + RATE_STEP along the motion, at the prediction's end) for all stations."""
+    Minv, bdof = S[1], S[3]
+    nb = out.shape[0]
     lk = np.zeros((2, 2))
     lc = np.zeros((2, 2))
-    a = _rest(t, y, S, b, o, dy, bout, lk, lc)
+    sk = np.zeros((2, 2))  # lk, lc of the other points (not returned)
+    sc = np.zeros((2, 2))
+    R.rhs(t, y, S, dy, bout)
     for i in range(y.size):
         y1[i] = y[i] + RATE_STEP * dy[i]
     t1 = t + RATE_STEP
-    a1 = _rest(t1, y1, S, b, o, dy, bout, np.zeros((2, 2)), np.zeros((2, 2)))
-    Minv, bdof = S[1], S[3]
-    for i in range(2):
-        out[I_ACC + i] = a[i]
-        out[I_RATE + i] = (a1[i] - a[i]) / (t1 - t)
-        for j in range(2):
-            out[I_G + 2 * i + j] = Minv[bdof[b, i], bdof[b, j]]
-            out[I_LK + 2 * i + j] = lk[i, j]
-            out[I_LC + 2 * i + j] = lc[i, j]
+    R.rhs(t1, y1, S, dy1, bout1)
+    for b in range(nb):
+        o = ooff[b]
+        a = _accel(y, S, b, o, dy, bout, lk, lc)
+        a1 = _accel(y1, S, b, o, dy1, bout1, sk, sc)
+        for i in range(2):
+            out[b, I_ACC + i] = a[i]
+            out[b, I_RATE + i] = (a1[i] - a[i]) / (t1 - t)
+            out[b, I_END + i] = a[i]
+            for j in range(2):
+                out[b, I_G + 2 * i + j] = Minv[bdof[b, i], bdof[b, j]]
+                out[b, I_LK + 2 * i + j] = lk[i, j]
+                out[b, I_LC + 2 * i + j] = lc[i, j]
+        out[b, I_HOR] = 0.0
+    if horizon > 0.0:
+        R.rhs(t + horizon, y_end, S, dy1, bout1)
+        for b in range(nb):
+            a_end = _accel(y_end, S, b, ooff[b], dy1, bout1, sk, sc)
+            out[b, I_END] = a_end[0]
+            out[b, I_END + 1] = a_end[1]
+            out[b, I_HOR] = horizon
 
 
 @njit(cache=True)
@@ -212,18 +275,12 @@ def _start_step(S, y, s0, t, kin, sig, states):
     ext[0, 8] = t
 
 
-def station_interface(system, t, y, b, bout, out, horizon=0.0, y_end=None) -> None:
-    """Fill ``out`` (``NAMES`` order) for station b of the rotor ``system`` (an ``AssembledSystem`` with
-    external bearings, whose input-force bearings hold the forces of the step) at (t, y); ``y_end`` is
-    the state predicted at t + ``horizon`` (None: no prediction). ȧ is the forward difference of a along
-    the state derivative over ``RATE_STEP`` (the rotor is linear, so only rounding and the unbalance's
-    turning limit it)."""
-    dy, y1 = np.empty_like(y), np.empty_like(y)
-    o = int(system.ooff[b])
-    _station(t, y, system.S, b, o, dy, y1, bout, out)
-    if y_end is None or not horizon > 0.0:
-        out[I_END:I_END + 2] = out[I_ACC:I_ACC + 2]
-        out[I_HOR] = 0.0
-    else:
-        out[I_END:I_END + 2] = _rest(t + horizon, y_end, system.S, b, o, dy, bout, np.zeros((2, 2)), np.zeros((2, 2)))
-        out[I_HOR] = horizon
+def interface_signals(system, t, y, bout, out, horizon=0.0, y_end=None) -> None:
+    """Fill ``out`` (stations × ``NAMES``) for the rotor ``system`` (an ``AssembledSystem`` with external
+    bearings, whose input-force bearings hold the forces of the step) at (t, y); ``y_end`` is the state
+    predicted at t + ``horizon`` (None: no prediction). ȧ is the forward difference of a along the state
+    derivative over ``RATE_STEP`` (the rotor is linear, so only rounding and the unbalance's turning
+    limit it). ``bout`` is left holding the outputs at (t, y)."""
+    has_end = y_end is not None and horizon > 0.0
+    _signals(t, y, system.S, system.ooff, np.empty_like(y), np.empty_like(y), np.empty_like(y), bout,
+             np.empty_like(bout), out, horizon if has_end else 0.0, y_end if has_end else y)
