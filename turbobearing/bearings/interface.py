@@ -11,6 +11,13 @@ A bearing sits between a journal (a rotor node) and a housing. Its compiled kern
 ``dstate`` written: time derivatives of ``state``
 ``out``    written: forces in the OUT_* layout below, then the kind's diagnostics
 
+A kind may also offer its partial derivatives (``dispatch.bearing_partials``) ::
+
+    partials(p, ws, state, kin, dstate, out, jac) -> None
+
+the kernel's call plus ``jac`` (ns + N_FORCE, N_KIN + ns): jac[r, c] = ∂(dstate, out[:N_FORCE])_r / ∂(kin, state)_c.
+The system's Jacobian uses them in place of differencing the kernel once per journal coordinate and state.
+
 All vectors are inertial x (horizontal), y (vertical, gravity along −y), z the rotor axis. Forces and
 torques are those acting ON the journal and ON the housing. Every kernel writes every OUT_* entry (a radial
 bearing writes 0 to the axial ones, an axial bearing 0 to the lateral ones).
@@ -53,6 +60,27 @@ def kinematics(journal=(0.0, 0.0, 0.0, 0.0), speed=0.0, housing=(0.0, 0.0, 0.0, 
     if bad:
         raise ParameterError(f"bearing input {bad[0]} is not finite ({kin[KIN_NAMES.index(bad[0])]})")
     return kin
+
+
+class SteadyState:
+    """A bearing's steady operating point under a constant journal load, as its kind's ``steady_state``
+    solved it: the bearing's states, the kinematics (journal position, speed, housing) and the outputs
+    there. (For a ball bearing on its damper the cartridge rests on the damper's asperity contact,
+    flagged: a squeeze film carries no static load.)"""
+
+    def __init__(self, bearing, state, kin, out, load):
+        self.bearing = bearing
+        self.state = state
+        self.kinematics = kin
+        self.out = out
+        self.load = load
+
+    @property
+    def journal(self):
+        return self.kinematics[KIN_JX], self.kinematics[KIN_JY]
+
+    def outputs(self) -> dict[str, float]:
+        return self.bearing.outputs_dict(self.out)
 
 
 class Bearing:
