@@ -378,8 +378,7 @@ class BearingComponent(Component):
             raise TurbobearingError(f"bearing: the inputs {dict(zip((KIN_NAMES[i] for i in self.inputs), kin.tolist()))} "
                                     "are outside the bearing's geometry")
         if code == IM.BAD_END:
-            bad = [n for n, x in zip(self.bearing.out_names, self.out) if not np.isfinite(x)]
-            raise TurbobearingError(f"bearing: output {bad[0]} is not finite at the end of the step")
+            raise TurbobearingError(f"bearing: output {self._nonfinite(self.out)} is not finite at the end of the step")
         check_status(code, t, h, tt, self.max_steps, "bearing", "; the ring may be in hard contact")
         self.h_if = h_next
         self.v[self.out_vrs] = self.out
@@ -390,9 +389,9 @@ class BearingComponent(Component):
         outputs at the step's end state and kinematics, which a refresh would compute again), checked
         finite; returns the group they fill."""
         out = bout[:self.out.size]
-        if not np.isfinite(out.sum()):
-            bad = [n for n, x in zip(self.bearing.out_names, out) if not np.isfinite(x)]
-            raise TurbobearingError(f"bearing: output {bad[0]} is not finite at the end of the step")
+        bad = self._nonfinite(out)
+        if bad is not None:
+            raise TurbobearingError(f"bearing: output {bad} is not finite at the end of the step")
         self.out[:] = out
         self.v[self.out_vrs] = out
         return (self.g_out,)
@@ -410,10 +409,17 @@ class BearingComponent(Component):
             self.kin_eval[self.inputs_sel] = kin
             self._refresh(self.g_out)
             self.stale[self.g_out] = False
-        if not np.isfinite(self.out.sum()) and not np.isfinite(self.out).all():
-            bad = [n for n, x in zip(self.bearing.out_names, self.out) if not np.isfinite(x)]
-            raise TurbobearingError(f"bearing: output {bad[0]} is not finite at the inputs "
+        bad = self._nonfinite(self.out)
+        if bad is not None:
+            raise TurbobearingError(f"bearing: output {bad} is not finite at the inputs "
                                     f"{dict(zip((KIN_NAMES[i] for i in self.inputs), kin.tolist()))}")
+
+    def _nonfinite(self, out) -> str | None:
+        """Name of the first output in ``out`` that is not finite, or None (the sum screens all at once; a
+        sum that overflows from finite outputs is not a failure)."""
+        if np.isfinite(out.sum()) or np.isfinite(out).all():
+            return None
+        return next(n for n, x in zip(self.bearing.out_names, out) if not np.isfinite(x))
 
     #: outputs that must stay below 1 at a step's start inputs (eccentricity ratios; ``_geometry_check``)
     limit_outputs = np.zeros(0, dtype=np.int64)
