@@ -181,6 +181,9 @@ class BearingComponent(Component):
         if self.radial:
             self.if_vrs, self.mean_vrs = selector(self.if_vrs), selector(self.mean_vrs)
         self.inputs_sel = selector(self.inputs)
+        # the prescribed-motion columns of the inputs that are motions, once (the step copies them)
+        self.ext_kins = np.array([k for k in self.inputs if k in _EXT_OF_KIN], dtype=np.int64)
+        self.ext_cols = np.array([_EXT_OF_KIN[k] for k in self.ext_kins], dtype=np.int64)
         self.y = np.zeros(2 + proto.n_states)
         self.h_int = 1e-7
         self.h_if = 1e-7
@@ -339,9 +342,7 @@ class BearingComponent(Component):
         self._geometry_check(kin)
         full = self._full(kin)
         ext = self.ext
-        for k in self.inputs:
-            if k in _EXT_OF_KIN:
-                ext[0, _EXT_OF_KIN[k]] = full[k]
+        ext[0, self.ext_cols] = full[self.ext_kins]
         ext[0, R.EXT_T0] = t
         speed = full[BI.KIN_OMEGA]
         self.scal[R.SC_W0] = speed
