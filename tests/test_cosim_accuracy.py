@@ -28,7 +28,6 @@ RPM, T = 20000.0, 0.02
 
 @pytest.fixture(scope="module")
 def setup(fmus, ffrb_reference):
-    # the decomposed system has no axial kinds (no FMU yet): the reference is the model without them
     rpm, duration, ref = ffrb_reference
     assert (rpm, duration) == (RPM, T)
     return load_model("tc-ffrb"), fmus, ref
@@ -82,7 +81,7 @@ def test_explicit_coupling_fails_at_a_step_the_implicit_one_survives(setup):
 
 def test_short_runup_matches_monolithic(setup):
     model, fmus, _ = setup
-    mono = simulate(AssembledSystem(model.without_axial()), 0.01, rtol=1e-6, sample_rate=200e3)
+    mono = simulate(AssembledSystem(model), 0.01, rtol=1e-6, sample_rate=200e3)
     rec = cosimulate(model, fmus, 0.01, 5e-6, "jacobi", None, inprocess=True)
     c = _compare(rec, mono)
     # Jacobi is first order (see above): 3.3 % on the nose at 5 us since the outer films whirl at 20 krpm

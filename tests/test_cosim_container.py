@@ -99,7 +99,8 @@ def test_container_metadata_is_the_fmus(containers, fmus, fmi):
     md = fmpy.read_model_description(str(containers[fmi]))
     assert md.author == "turbobearing developers" and md.license == "MIT"
     assert "coupling parallel" in md.description and "interface coupling" in md.description
-    sources = {"rotor": "BeamRotor", "turbine": "FloatingRingBearing", "compressor": "FloatingRingBearing"}
+    sources = {"rotor": "BeamRotor", "turbine": "FloatingRingBearing", "compressor": "FloatingRingBearing",
+               "thrust": "ThrustBearing"}
     own = {c: {v.name: v for v in fmpy.read_model_description(str(fmus / f"{f}.fmu")).modelVariables}
            for c, f in sources.items()}
     exposed = [v for v in md.modelVariables if v.name != "time"]

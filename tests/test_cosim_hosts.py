@@ -64,7 +64,7 @@ def _check_ssp_schema_and_units(ssd, fmus):
     defined = {u.get("name"): u.find("ssc:BaseUnit", ns) for u in root.findall("ssd:Units/ssc:Unit", ns)}
     named = {e.get("unit") for e in root.iter() if e.get("unit")}
     assert named and named <= set(defined)
-    own = {u.name: u.baseUnit for f in ("BeamRotor", "FloatingRingBearing")
+    own = {u.name: u.baseUnit for f in ("BeamRotor", "FloatingRingBearing", "ThrustBearing")
            for u in fmpy.read_model_description(str(fmus / f"{f}.fmu")).unitDefinitions}
     for name in named:
         base = defined[name]

@@ -88,4 +88,4 @@ def test_a_wiring_error_closes_the_fmus_already_loaded(monkeypatch, fmus):
     system.connect("rotor.shaft.speed", "turbine.no.such.input")
     with pytest.raises(CosimError, match="no.such.input"):
         Master(system)
-    assert sorted(closed) == ["compressor", "rotor", "turbine"]
+    assert sorted(closed) == ["compressor", "rotor", "thrust", "turbine"]

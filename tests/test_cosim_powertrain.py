@@ -214,6 +214,9 @@ def test_a_heavy_stiff_block_tends_to_the_still_housing(runs):
 
     def deviation(run):
         return max(np.max(np.abs(run[n] - still[n])) / np.max(np.abs(still[n])) for n in RECORD)
-    assert deviation(heavy) < 1e-3  # measured 1.8e-4
+    # measured 1.3e-2 (1.1e-4 until 18 ms; then the compressor ring passes within outer eps 0.005 of its
+    # film's centre, where the film force's direction is ill-conditioned, and its force differs by 2.5 mN
+    # of 0.34 N; without the thrust bearing's friction torque on the shaft the run missed that: 1.8e-4)
+    assert deviation(heavy) < 0.03
     assert deviation(shaken) > 0.1  # measured 1.7
     assert np.max(np.abs(heavy["engine.housing.y"])) < 1e-3 * np.max(np.abs(shaken["engine.housing.y"]))

@@ -198,6 +198,7 @@ def test_rotor_interface_outputs_after_a_nan_force_keep_their_last_values(fmus, 
     try:
         assert r.init() == OK
         inputs = {f"{s}.force.{q}": 0.0 for s in ("turbine", "compressor") for q in "xy"}
+        inputs["thrust.force.z"] = 0.0  # the thrust bearing on the rotor's axial coordinate
         interface = [n for n in r.vr if n.startswith("turbine.interface.")]
         assert r.step(0.0, H) == ERROR and "required input" in r.last()
         assert r.set(inputs) == OK and r.step(0.0, H) == OK
@@ -258,7 +259,7 @@ def test_c_host_survives_the_table_and_a_fuzz_and_exits_cleanly(fmus, tmp_path):
         for c in (f"{k} inst {name} 0", f"{k} setup 0", f"{k} enter", f"{k} exit"):
             do(c, OK)
     good_b = " ".join(f"{bv[n]} {v!r}" for n, v in GOOD.items())
-    rotor_in = [rv[f"{s}.force.{q}"] for s in ("turbine", "compressor") for q in "xy"]
+    rotor_in = [rv[f"{s}.force.{q}"] for s in ("turbine", "compressor") for q in "xy"] + [rv["thrust.force.z"]]
     good_r = " ".join(f"{vr} 0.0" for vr in rotor_in)
     outs_b = " ".join(str(bv[n]) for n in OUTS)
     outs_r = " ".join(str(rv[n]) for n in ("compressor_nose.x", "turbine.journal.x", "turbine.interface.acceleration.x"))

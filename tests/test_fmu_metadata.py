@@ -93,7 +93,8 @@ def test_rotor_dependencies_are_measured_and_declared(source, fmus):
     c.initialize(0.0)
     u = {f"{s}.force.{q}": f for s in ("turbine", "compressor") for q, f in (("x", 1.0), ("y", 2.0))}
     u.update({"turbine.stiffness.xx": 1e6, "compressor.damping.yy": 50.0, "drive.torque": 0.01,
-              "turbine.friction_torque": -0.002})
+              "turbine.friction_torque": -0.002, "thrust.force.z": -20.0, "thrust.stiffness.zz": 2e6,
+              "thrust.damping.zz": 700.0, "thrust.friction_torque": -0.009, "axial_load.force": 5.0})
     c.set([c.vr(n) for n in u], list(u.values()))
     for k in range(3):
         c.step(k * 1e-5, 1e-5)
@@ -106,6 +107,9 @@ def test_rotor_dependencies_are_measured_and_declared(source, fmus):
     # positions and velocities are states
     assert {"turbine.force.x", "compressor.force.y"} <= measured["turbine.interface.acceleration_end.x"]
     assert measured["compressor_nose.x"] == set() and declared["turbine.journal.x"] == set()
+    # the axial coordinate: the collar's motion and the axial load computed inside are states too
+    assert declared["thrust.journal.z"] == declared["thrust.journal.vz"] == declared["axial_load.force.z"] == set()
+    assert "thrust.force.z" in declared["turbine.interface.acceleration.x"]
 
 
 def test_model_description_tells_the_truth(fmus):

@@ -66,6 +66,37 @@ def test_thrust_fmu_validates_and_lists_its_variables(setup):
               "contact", "end_play_um", "taper_depth_um", "init.steady", "bearing.index"):
         assert n in names, n
     assert "journal.x" not in names and "stiffness.xx" not in names
+    assert deps["stiffness.zz"] == deps["damping.zz"] == deps["force.z"]
+
+
+def test_thrust_dependencies_are_measured_and_declared(setup):
+    """Every output that changes when an input is perturbed (no step) declares that input, and the
+    linearised k_zz, c_zz are the slopes of the film force the kernel gives on a wider difference."""
+    from test_fmu_metadata import _declared_in, _measured
+
+    from turbobearing.cosim.bearing import ThrustComponent
+
+    f, ref = setup
+    c = ThrustComponent(read_model_text("tc-ffrb")[0])
+    c.initialize(0.0)
+    z, w = float(ref["bearings/thrust/journal.z"][0]), RPM * math.pi / 30
+    kin = {"journal.z": z, "journal.vz": 1e-3, "shaft.speed": w, "housing.z": 1e-7, "housing.vz": 1e-4}
+    c.set([c.vr(n) for n in kin], list(kin.values()))
+    c.step(0.0, 1e-5)
+    c.set([c.vr(n) for n in kin], list(kin.values()))
+    measured = _measured(c)
+    declared = _declared_in(f)
+    for out, ins in measured.items():
+        assert ins <= declared[out], (out, ins - declared[out])
+    assert measured["stiffness.zz"] >= {"journal.z", "housing.z", "shaft.speed"}
+    assert measured["damping.zz"] >= {"journal.z", "journal.vz"}
+    k, cz = c.get([c.vr("stiffness.zz"), c.vr("damping.zz")])
+    force = []
+    for dz, dv in ((1e-8, 0.0), (-1e-8, 0.0), (0.0, 1e-3), (0.0, -1e-3)):
+        c.set([c.vr("journal.z"), c.vr("journal.vz")], [kin["journal.z"] + dz, kin["journal.vz"] + dv])
+        force.append(c.get([c.vr("force.z")])[0])
+    assert k > 1e5 and k == pytest.approx(-(force[0] - force[1]) / 2e-8, rel=1e-3)
+    assert cz > 10.0 and cz == pytest.approx(-(force[2] - force[3]) / 2e-3, rel=1e-3)
 
 
 def test_thrust_component_follows_the_monolithic_bearing(setup):

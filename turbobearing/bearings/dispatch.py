@@ -7,7 +7,9 @@ from turbobearing.bearings.axial_load import axial_load_kernel
 from turbobearing.bearings.ball_sfd import ball_sfd_kernel, ball_sfd_partials
 from turbobearing.bearings.coupling import input_force_kernel
 from turbobearing.bearings.floating_ring import floating_ring_kernel
-from turbobearing.bearings.interface import AXIAL_LINEAR, AXIAL_LOAD, BALL_SFD, FLOATING_RING, INPUT_FORCE, LINEAR, THRUST
+from turbobearing.bearings.interface import (
+    AXIAL_LINEAR, AXIAL_LOAD, BALL_SFD, FLOATING_RING, INPUT_FORCE, INPUT_FORCE_AXIAL, LINEAR, THRUST,
+)
 from turbobearing.bearings.linear import linear_kernel
 from turbobearing.bearings.thrust import thrust_kernel
 
@@ -18,7 +20,7 @@ def bearing_kernel(kind, p, ws, state, kin, dstate, out):
         floating_ring_kernel(p, ws, state, kin, dstate, out)
     elif kind == LINEAR:
         linear_kernel(p, ws, state, kin, dstate, out)
-    elif kind == INPUT_FORCE:
+    elif kind == INPUT_FORCE or kind == INPUT_FORCE_AXIAL:
         input_force_kernel(p, ws, state, kin, dstate, out)
     elif kind == BALL_SFD:
         ball_sfd_kernel(p, ws, state, kin, dstate, out)

@@ -47,6 +47,7 @@ FORCE_UNITS = ("N", "N", "N*m", "N*m", "N*m", "N", "N", "N*m", "N", "N")
 LINEAR, FLOATING_RING, BALL_SFD, INPUT_FORCE = 0, 1, 2, 3
 FIRST_AXIAL = 10
 THRUST, AXIAL_LINEAR, AXIAL_LOAD = FIRST_AXIAL, FIRST_AXIAL + 1, FIRST_AXIAL + 2
+INPUT_FORCE_AXIAL = FIRST_AXIAL + 3  # an axial bearing computed elsewhere (``coupling.InputForceBearing``)
 
 
 def kinematics(journal=(0.0, 0.0, 0.0, 0.0), speed=0.0, housing=(0.0, 0.0, 0.0, 0.0),

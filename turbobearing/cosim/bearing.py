@@ -29,7 +29,7 @@ import numpy as np
 from turbobearing.bearings.factory import build_bearing, build_bearings
 from turbobearing.bearings import interface as BI
 from turbobearing.bearings.interface import KIN_NAMES, N_KIN, N_KIN_RADIAL
-from turbobearing.bearings.linearisation import journal_coefficients
+from turbobearing.bearings.linearisation import axial_coefficients, journal_coefficients
 from turbobearing.bearings import floating_ring as FR
 from turbobearing.cosim.stepping import advance, check_status, max_steps_var, new_jac_clock
 from turbobearing.cosim.component import Component, CosimInputError, Var, fmi_unit, selector
@@ -45,6 +45,8 @@ from turbobearing.system.assembly import pack_system, state_scales
 COEF_NAMES = ("stiffness.xx", "stiffness.xy", "stiffness.yx", "stiffness.yy",
               "damping.xx", "damping.xy", "damping.yx", "damping.yy")
 COEF_UNITS = ("N/m",) * 4 + ("N.s/m",) * 4
+AXIAL_COEF_NAMES = ("stiffness.zz", "damping.zz")
+AXIAL_COEF_UNITS = ("N/m", "N.s/m")
 _KIN_UNITS = ("m", "m", "m/s", "m/s", "rad/s", "m", "m", "m/s", "m/s", "m", "m/s", "m", "m/s")
 _KIN_DESC = ("journal displacement x", "journal displacement y", "journal velocity x", "journal velocity y",
              "shaft (journal) speed", "housing displacement x", "housing displacement y",
@@ -149,6 +151,7 @@ class BearingComponent(Component):
         self.add(Var("solver.rtol", "parameter", "1", "relative tolerance of the bearing's internal integration",
                      1e-4, lo=1e-10, hi=1e-1))
         self.inputs = np.array(self.inputs, dtype=np.int64)
+        self.has_z = bool(np.isin(BI.KIN_JZ, self.inputs))  # takes the journal's z: offers k_zz, c_zz
         self.i_speed = int(np.flatnonzero(self.inputs == BI.KIN_OMEGA)[0])
         names = tuple(KIN_NAMES[i] for i in self.inputs)
         self.kin_vrs = np.array([self.add(Var(KIN_NAMES[i], "input", _KIN_UNITS[i], _KIN_DESC[i], 0.0,
@@ -175,6 +178,10 @@ class BearingComponent(Component):
                 self.add(Var(n, "output", u, f"linearised journal {n.split('.')[0]} {n.split('.')[1]} (K = -dF/dr, "
                              "C = -dF/dv)", 0.0, depends_on=names, group=self.g_coef))
                 for n, u in zip(COEF_NAMES, COEF_UNITS)])
+        self.axial_coef_vrs = np.array([
+            self.add(Var(n, "output", u, f"linearised axial {n.split('.')[0]} of the journal (k = -dFz/dz, "
+                         "c = -dFz/dvz)", 0.0, depends_on=names, group=self.g_coef))
+            for n, u in zip(AXIAL_COEF_NAMES, AXIAL_COEF_UNITS)] if self.has_z else [], dtype=np.int64)
         self.finish_declaration()
         # the per-step paths read and write these runs of value references as slices (views)
         self.kin_vrs, self.out_vrs = selector(self.kin_vrs), selector(self.out_vrs)
@@ -261,6 +268,7 @@ class BearingComponent(Component):
         self.dstate_fd = np.zeros(b.n_states)
         self.k = np.zeros((2, 2))
         self.c = np.zeros((2, 2))
+        self.kc = np.zeros(2)
         self.stats = I.new_stats()
         # the integrator's Jacobian and factors live across communication steps; they shape the next
         # steps, so they belong to the FMU state (exact rollback)
@@ -317,6 +325,10 @@ class BearingComponent(Component):
         state = self.y[2:]
         if group == self.g_out:
             self.bearing.kernel(self.params, self.ws, state, self.kin_eval, self.dstate, self.out)
+            bad = self._nonfinite(self.out)
+            if bad is not None:  # finite inputs far outside the bearing's range (a fuzzing host's 1e300)
+                raise TurbobearingError(f"bearing: output {bad} is not finite at the inputs "
+                                        f"{dict(zip((KIN_NAMES[i] for i in self.inputs), self.kin_eval[self.inputs_sel].tolist()))}")
             self.v[self.out_vrs] = self.out
         elif group == self.g_mean:
             if np.isnan(self.mean[0]):
@@ -325,9 +337,14 @@ class BearingComponent(Component):
             else:
                 self.v[self.mean_vrs] = self.mean
         else:
-            journal_coefficients(self.bearing, state, self.kin_eval, self.ws, self.k, self.c, self.out_fd, self.dstate_fd)
-            self.v[self.coef_vrs[:4]] = self.k.ravel()
-            self.v[self.coef_vrs[4:]] = self.c.ravel()
+            if self.radial:
+                journal_coefficients(self.bearing, state, self.kin_eval, self.ws, self.k, self.c, self.out_fd,
+                                     self.dstate_fd)
+                self.v[self.coef_vrs[:4]] = self.k.ravel()
+                self.v[self.coef_vrs[4:]] = self.c.ravel()
+            if self.has_z:
+                axial_coefficients(self.bearing, state, self.kin_eval, self.ws, self.kc, self.out_fd, self.dstate_fd)
+                self.v[self.axial_coef_vrs] = self.kc
 
     # ------------------------------------------------------------------ step
     def _step(self, t: float, h: float) -> None:
@@ -408,12 +425,8 @@ class BearingComponent(Component):
         """Kernel outputs at the step's inputs (reused if the host already read them), checked finite."""
         if self.stale[self.g_out] or not np.array_equal(self.kin_eval[self.inputs_sel], kin):
             self.kin_eval[self.inputs_sel] = kin
-            self._refresh(self.g_out)
+            self._refresh(self.g_out)  # raises naming a non-finite output
             self.stale[self.g_out] = False
-        bad = self._nonfinite(self.out)
-        if bad is not None:
-            raise TurbobearingError(f"bearing: output {bad} is not finite at the inputs "
-                                    f"{dict(zip((KIN_NAMES[i] for i in self.inputs), kin.tolist()))}")
 
     def _nonfinite(self, out) -> str | None:
         """Name of the first output in ``out`` that is not finite, or None (the sum screens all at once; a

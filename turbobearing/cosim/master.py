@@ -17,7 +17,9 @@ Communication step methods:
 * ``interface``: Gauss–Seidel with the components that feed through (the bearings) first: each bearing
   integrates journal, film and ring together on the rotor's local journal model (the rotor's
   ``<station>.interface.*`` outputs, ``turbobearing.cosim.interface_model``) and hands the mean force
-  of the step (``force_mean.*``) to the rotor, which then holds it over the same step.
+  of the step (``force_mean.*``) to the rotor, which then holds it over the same step. The local journal
+  model is lateral: the axial coordinate is coupled as in the implicit method (connections into
+  ``*.stiffness.zz``/``*.damping.zz`` are used).
 
 ``inprocess=True`` runs turbobearing's own FMUs as their components in this process (no FMI, same
 results); any other FMU of the system (e.g. a housing model) still runs through FMI.
@@ -55,11 +57,17 @@ from turbobearing.cosim.system import METHODS, System
 from turbobearing.errors import ParameterError, check_range
 
 COEFFICIENT_INPUTS = (".stiffness.", ".damping.")
+AXIAL_COEFFICIENTS = (".stiffness.zz", ".damping.zz")
 
 
 def is_coefficient_input(var: str) -> bool:
     """A linearised stiffness/damping input (used by the implicit coupling only, unless asked for)."""
     return any(k in f".{var}" for k in COEFFICIENT_INPUTS)
+
+
+def is_axial_coefficient(var: str) -> bool:
+    """An axial stiffness/damping input (also used by the interface coupling: its journal model is lateral)."""
+    return f".{var}".endswith(AXIAL_COEFFICIENTS)
 
 
 class _Link:
@@ -142,7 +150,8 @@ class Master:
         for c in system.connections:
             for comp, var in ((c.src, c.src_var), (c.dst, c.dst_var)):
                 self.slaves[comp].vr(var)  # unknown names fail here, naming them
-            if is_coefficient_input(c.dst_var) and not use_coef:
+            if is_coefficient_input(c.dst_var) and not use_coef and not (
+                    self.method == "interface" and is_axial_coefficient(c.dst_var)):
                 continue
             pairs.setdefault((c.src, c.dst), []).append((c.src_var, c.dst_var))
         self.inputs = {n: _Inputs([(a, p) for (a, b), p in pairs.items() if b == n], self.slaves, n) for n in self.slaves}

@@ -1,9 +1,18 @@
-"""The co-simulation system of a model file: one rotor FMU, one bearing FMU per bearing, their wiring.
+"""The co-simulation system of a model file: one rotor FMU, one bearing FMU per bearing (radial and
+axial), their wiring.
 
-Component names are ``rotor`` and the bearing names of the model (``turbine``, ``compressor``). Start
-values: each bearing instance gets the numbers of its own table of the model file (one FMU file serves
-both bearings) and its static load; the rotor gets the speed programme. The results channels are those of
-the monolithic model (``AssembledSystem.channels()``), each read from the component that computes it.
+Component names are ``rotor`` and the bearing names of the model (``turbine``, ``compressor``,
+``thrust``). Start values: each bearing instance gets the numbers of its own table of the model file (one
+FMU file serves both bearings of a kind) and its static load; the rotor gets the speed programme. The
+results channels are those of the monolithic model (``AssembledSystem.channels()``), each read from the
+component that computes it (the axial load is computed inside the rotor).
+
+The rotor's axial coordinate: an axial bearing's FMU takes the collar's ``journal.z``, ``journal.vz`` and
+the shaft speed and returns ``force.z`` and ``friction_torque``; with every method but Jacobi and
+Gauss-Seidel also its ``stiffness.zz`` and ``damping.zz``, so the rotor integrates the axial force
+linearised over the step (the interface coupling's local journal model is lateral: axially it is the
+implicit coupling). A model whose radial bearings carry axial load (ball bearings) is still decomposed
+without its axial coordinate (``decomposed``).
 """
 
 from __future__ import annotations
@@ -22,6 +31,18 @@ SYSTEM_FMU = "TurbochargerSystem.fmu"
 JOURNAL = ("journal.x", "journal.y", "journal.vx", "journal.vy")
 COEFS = ("stiffness.xx", "stiffness.xy", "stiffness.yx", "stiffness.yy",
          "damping.xx", "damping.xy", "damping.yx", "damping.yy")
+AXIAL_JOURNAL = ("journal.z", "journal.vz")
+AXIAL_COEFS = ("stiffness.zz", "damping.zz")
+
+
+def decomposed(model):
+    """The model as the decomposed co-simulation holds it: with its axial coordinate, bearings and load,
+    except where a radial bearing kind carries axial load (its FMU takes no axial motion yet)."""
+    from turbobearing.bearings.specs import BallSFDSpec
+
+    if any(isinstance(b, BallSFDSpec) for b in model.bearings):
+        return model.without_axial()
+    return model
 
 
 def bearing_fmus() -> dict[str, str]:
@@ -34,13 +55,16 @@ def bearing_fmus() -> dict[str, str]:
 def fmu_files(model) -> list[str]:
     """The FMU files a model's co-simulation needs (one per bearing kind, the rotor, the whole system)."""
     kinds = bearing_fmus()
-    return sorted({kinds[b.kind] for b in model.bearings if b.kind in kinds}) + [ROTOR_FMU, SYSTEM_FMU]
+    model = decomposed(model)
+    return (sorted({kinds[b.kind] for b in model.bearings + model.axial_bearings if b.kind in kinds})
+            + [ROTOR_FMU, SYSTEM_FMU])
 
 
 def system_for_model(model, fmu_dir, step=1e-5, method="interface", operation=None) -> System:
     """``model``: a SystemModel; ``operation``: rotor start values overriding the speed programme
     (e.g. {"operation.from_rpm": 60000.0, ...})."""
     fmu_dir = Path(fmu_dir)
+    model = decomposed(model)
     data = tomllib.loads(model.source)
     sysm = System(name=model.name, step=step, method=method)
     rotor_start = dict(operation or {})
@@ -67,13 +91,27 @@ def system_for_model(model, fmu_dir, step=1e-5, method="interface", operation=No
             continue
         for q in ("force.x", "force.y", "friction_torque") + COEFS:
             sysm.connect(f"{b.name}.{q}", f"rotor.{b.name}.{q}")
+    for i, b in enumerate(model.axial_bearings):
+        if b.kind not in fmus:
+            raise ParameterError(f"axial bearing {b.name!r}: no FMU for bearing kind {b.kind!r} (available: "
+                                 f"{', '.join(fmus)})")
+        start = {p.name: p.start for p in mp.bearing_parameters(data, i, "axial_bearing")}
+        start["bearing.index"] = i
+        sysm.add_component(b.name, fmu_dir / fmus[b.kind], **start)
+        for q in AXIAL_JOURNAL:
+            sysm.connect(f"rotor.{b.name}.{q}", f"{b.name}.{q}")
+        sysm.connect("rotor.shaft.speed", f"{b.name}.shaft.speed")
+        for q in ("force.z", "friction_torque") + AXIAL_COEFS:
+            sysm.connect(f"{b.name}.{q}", f"rotor.{b.name}.{q}")
     return sysm
 
 
 def record_map(model) -> list[tuple[str, str, str]]:
-    """(results channel, unit, "component.variable") in the monolithic model's channel order (without
-    the axial kinds, which the decomposed system does not hold yet)."""
-    system = AssembledSystem(model.without_axial(), n_modes=None)
+    """(results channel, unit, "component.variable") in the monolithic model's channel order (of the
+    ``decomposed`` model; the axial load's channels from the rotor, which computes it)."""
+    model = decomposed(model)
+    system = AssembledSystem(model, n_modes=None)
+    inner = {b.name for b in system.bearings[len(model.bearings) + len(model.axial_bearings):]}
     out = []
     for ch, unit in system.channels():
         parts = ch.split("/")
@@ -81,7 +119,7 @@ def record_map(model) -> list[tuple[str, str, str]]:
             src = f"rotor.shaft.{parts[1]}"
         elif parts[0] == "outputs":
             src = f"rotor.{parts[1]}.{parts[2]}"
-        elif parts[2].startswith("journal."):
+        elif parts[2].startswith("journal.") or parts[1] in inner:
             src = f"rotor.{parts[1]}.{parts[2]}"
         else:
             src = f"{parts[1]}.{parts[2]}"

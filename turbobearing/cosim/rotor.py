@@ -12,6 +12,12 @@ For the interface coupling the rotor also gives, per station, the journal as its
 bearings' step-mean forces (``force_mean.*`` connected to ``<station>.force.*``), and predicts its own
 motion over its last step with the forces held (on a separate integrator state).
 
+The rotor's axial coordinate (where the model has axial bearings or an axial load): per station acting
+on it (the axial bearings and the radial kinds that carry axial load) ``<station>.journal.z``/``.vz`` out,
+``<station>.force.z`` with its ``stiffness.zz``/``damping.zz`` in (the same linearisation), the axial
+bearings' ``friction_torque`` in; the model's ``[axial_load]`` is computed inside (its results channels
+are outputs ``axial_load.*``) and ``axial_load.force`` adds a host's thrust to it.
+
 The speed programme (``operation.*``) and drive (prescribed speed or speed controller) are the model
 file's; ``drive.torque`` adds an external torque (e.g. turbine minus compressor torque) to the shaft,
 and the bearings' friction torques act on it through ``<station>.friction_torque``. The initial state is
@@ -27,10 +33,13 @@ import tomllib
 import numpy as np
 
 from turbobearing.bearings import coupling as C
+from turbobearing.bearings.axial_load import P_INPUT, AxialLoad
 from turbobearing.cosim import interface_model as IM
 from turbobearing.cosim import modelparams as mp
 from turbobearing.cosim.stepping import advance, max_steps_var, new_jac_clock
-from turbobearing.cosim.component import Component, Var
+from turbobearing.cosim.bearing import output_description
+from turbobearing.cosim.component import Component, Var, fmi_unit
+from turbobearing.cosim.model_system import decomposed
 from turbobearing.model.loader import parse_model
 from turbobearing.system import integrators as I
 from turbobearing.system.assembly import DEFAULT_MODES, AssembledSystem
@@ -51,9 +60,16 @@ class RotorComponent(Component):
         self.source = model_source
         data = tomllib.loads(model_source)
         self.model_params = mp.with_ranges(mp.rotor_parameters(data), model_source)
-        model = parse_model(model_source, "<embedded model>")
+        model = decomposed(parse_model(model_source, "<embedded model>"))
         self.stations = [b.name for b in model.bearings]
         self.points = [p.name for p in model.outputs]
+        # the bearings acting on the rotor's axial coordinate: the axial ones (after the radial ones, as in
+        # the packed system) and the radial kinds that carry axial load; the axial load stays inside
+        proto = AssembledSystem(model, n_modes=None, external_bearings=True)
+        self.axial_stations = [b.name for b in model.axial_bearings]
+        self.z_stations = [b.name for b in proto.bearings[:len(self.stations) + len(self.axial_stations)]
+                           if b.axial or b.carries_axial]
+        inner = [b.name for b in proto.bearings[len(self.stations) + len(self.axial_stations):]]
         for p in self.model_params:
             self.add(Var.parameter(p))
         self.add(Var("solver.n_modes", "parameter", "1", "fixed-interface modes kept by the Craig-Bampton reduction",
@@ -74,7 +90,23 @@ class RotorComponent(Component):
                                         f"linearised {kind} {ij} of the {s} bearing (0: force held over the step)", 0.0)))
             vrs.append(self.add(Var(f"{s}.friction_torque", "input", "N.m", f"friction torque of the {s} bearing on the shaft", 0.0)))
             self.in_vrs[s] = np.array(vrs)
+        self.z_in_vrs = {}
+        for s in self.z_stations:
+            vrs = [self.add(Var(f"{s}.force.z", "input", "N", f"axial force of the {s} bearing on the journal", 0.0,
+                                required=True))]
+            for n, u in (("stiffness.zz", "N/m"), ("damping.zz", "N.s/m")):
+                vrs.append(self.add(Var(f"{s}.{n}", "input", u, f"linearised axial {n.split('.')[0]} of the {s} bearing "
+                                        "(0: axial force held over the step)", 0.0)))
+            if s in self.axial_stations:
+                vrs.append(self.add(Var(f"{s}.friction_torque", "input", "N.m",
+                                        f"friction torque of the {s} bearing on the shaft", 0.0)))
+            self.z_in_vrs[s] = np.array(vrs)
         self.vr_drive_torque = self.add(Var("drive.torque", "input", "N.m", "external torque on the shaft about +z", 0.0))
+        self.vr_axial_load = None
+        if model.axial_load is not None:  # a host's thrust (e.g. from compressor and turbine maps) on top
+            self.vr_axial_load = self.add(Var("axial_load.force", "input", "N",
+                                              "axial force on the rotor (+z) added to the model's [axial_load], held "
+                                              "over the step", 0.0))
         # outputs: no feedthrough (positions and velocities are states); filled from rhs.sample's row
         self._row_map = []  # (output vr, channel name)
         # outputs are initial="calculated": computed from the parameters in initialisation mode, so no start
@@ -92,12 +124,23 @@ class RotorComponent(Component):
                 what = "displacement" if unit == "m" else "velocity"
                 self._row_map.append((self.add(Var(f"{s}.journal.{q}", "output", unit, f"{s} journal {what} {q[-1]}",
                                                    init.get(ch, 0.0))), ch))
+        self.z_out_vrs = np.array([self.add(Var(f"{s}.journal.{q}", "output", unit, f"{s} journal axial {what}", 0.0))
+                                   for s in self.z_stations
+                                   for q, unit, what in (("z", "m", "displacement z"), ("vz", "m/s", "velocity z"))],
+                                  dtype=np.int64)
         for p in self.points:
             for q, unit in (("x", "m"), ("y", "m"), ("vx", "m/s"), ("vy", "m/s")):
                 ch = f"outputs/{p}/{q}"
                 what = "displacement" if unit == "m" else "velocity"
                 self._row_map.append((self.add(Var(f"{p}.{q}", "output", unit, f"output point {p}: {what} {q[-1]}",
                                                    init.get(ch, 0.0))), ch))
+        # the axial load computed inside: its channels of the monolithic results
+        for ch, unit in proto.channels():
+            parts = ch.split("/")
+            if parts[0] == "bearings" and parts[1] in inner:
+                self._row_map.append((self.add(Var(f"{parts[1]}.{parts[2]}", "output", fmi_unit(unit),
+                                                   f"{parts[1]} (inside the rotor): {output_description(parts[2])}",
+                                                   0.0)), ch))
         # the rotor as each bearing sees it (interface coupling): computed only when read, from the state and
         # the inputs held over the last step (the prediction), so they depend on every input
         inputs = tuple(v.name for v in self.vars if v.causality == "input")
@@ -113,7 +156,7 @@ class RotorComponent(Component):
     def _initialize(self) -> None:
         values = {p.name: self.v[self.index[p.name]] for p in self.model_params}
         text = mp.model_text(self.source, self.model_params, values)
-        model = parse_model(text, "rotor parameters").without_axial()
+        model = decomposed(parse_model(text, "rotor parameters"))
         self.model = model
         n_modes = int(self.v[self.index["solver.n_modes"]])
         self.system = AssembledSystem(model, n_modes=n_modes, external_bearings=True)
@@ -124,7 +167,10 @@ class RotorComponent(Component):
         self.max_steps = float(self.v[self.index["solver.max_steps"]])
         self.atol = sysm.atol(self.rtol)
         rot = sysm.rotor
-        self.jdof = [(rot.dof(b.node, "x"), rot.dof(b.node, "y")) for b in sysm.bearings]
+        self.jdof = [(rot.dof(b.node, "x"), rot.dof(b.node, "y")) for b in sysm.bearings if not b.axial]
+        bdof = sysm.S[3]
+        self.zdof = {b.name: int(bdof[i, R.BDOF_Z]) for i, b in enumerate(sysm.bearings) if b.name in self.z_stations}
+        self.z_src = np.array([j for s in self.z_stations for j in (self.zdof[s], n + self.zdof[s])], dtype=np.int64)
         self._index_maps()
         self.bout = np.zeros(sysm.bout_size)
         self.dy = np.zeros_like(self.y)
@@ -152,6 +198,7 @@ class RotorComponent(Component):
     def _outputs(self, t: float) -> None:
         sample(t, self.y, self.system.S, self.dy, self.bout, self.row)
         self.v[self.row_vrs] = self.row[self.row_cols]
+        self.v[self.z_out_vrs] = self.y[self.z_src]
 
     def _index_maps(self) -> None:
         """Flat index maps of ``_hold_inputs``: which packed parameter (of ``InputForceBearing.set_coupling``'s
@@ -174,6 +221,24 @@ class RotorComponent(Component):
             dst_y += [o + C.C_X0, o + C.C_Y0, o + C.C_VX0, o + C.C_VY0]
             src_y += [ix, iy, n + ix, n + iy]
             sysm.S[R.S_P][o + C.C_HTZ] = 0.0
+        for b, s in enumerate(self.stations + self.axial_stations):
+            if s not in self.z_in_vrs:
+                continue
+            o = int(poff[b])
+            u = self.z_in_vrs[s]
+            for c, i, sg in ([(C.C_FZ, 0, 1.0), (C.C_KZZ, 1, 1.0), (C.C_CZZ, 2, 1.0), (C.C_HFZ, 0, -1.0)]
+                             + ([(C.C_TZ, 3, 1.0)] if s in self.axial_stations else [])):
+                dst.append(o + c)
+                src.append(int(u[i]))
+                sign.append(sg)
+            iz = self.zdof[s]
+            dst_y += [o + C.C_Z0, o + C.C_VZ0]
+            src_y += [iz, n + iz]
+        if self.vr_axial_load is not None:
+            i = next(i for i, b in enumerate(sysm.bearings) if isinstance(b, AxialLoad))
+            dst.append(int(poff[i]) + P_INPUT)
+            src.append(self.vr_axial_load)
+            sign.append(1.0)
         self._p_dst, self._p_src, self._p_sign = np.array(dst), np.array(src), np.array(sign)
         self._p_dst_y, self._p_src_y = np.array(dst_y), np.array(src_y)
         self._p_torque = int(poff[0]) + C.C_TZ  # the external torque enters once, at the first station

@@ -41,8 +41,8 @@ class AssembledSystem:
 
     ``film`` overrides every film model ('short', 'database', 'reynolds'); ``n_modes`` is the number of
     fixed-interface modes kept by the Craig–Bampton reduction (None: no reduction). ``external_bearings``
-    replaces every bearing by an ``InputForceBearing`` whose linearised force a host writes each
-    communication step (the rotor of a co-simulation).
+    replaces every bearing, radial and axial, by an ``InputForceBearing`` whose linearised force a host
+    writes each communication step (the rotor of a co-simulation); the axial load stays in the system.
     """
 
     def __init__(self, model: SystemModel, profile: SpeedProfile | None = None, film: str | None = None,
@@ -67,8 +67,11 @@ class AssembledSystem:
             self.rotor = full
         if (axial or balls) and not full.layout.has("z"):  # the ball bearings act on it too
             self.rotor = RigidAxialRotor(self.rotor)
-        if external_bearings:
-            self.bearings = [InputForceBearing(s.name, s.node) for s in model.bearings]
+        if external_bearings:  # the axial bearings too (the axial load stays: it is no bearing)
+            self.bearings = [InputForceBearing(s.name, s.node, carries_axial=balls and isinstance(s, BallSFDSpec))
+                             for s in model.bearings]
+            axial = ([InputForceBearing(s.name, s.node, axial=True) for s in model.axial_bearings]
+                     + axial[len(model.axial_bearings):])
         else:
             self.bearings = build_bearings(model, film)
         self.bearings += axial  # after the radial ones: static_loads()[i] belongs to bearing i
