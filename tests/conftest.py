@@ -46,12 +46,11 @@ def _steady_journal(model="tc-ffrb", index=0, rpm=20000.0) -> tuple[float, float
 
 @pytest.fixture(scope="session")
 def ffrb_reference():
-    """The co-simulation tests' monolithic reference: tc-ffrb as the decomposed system holds it (with its
-    thrust bearing and axial load, ``model_system.decomposed``) at a constant 20 krpm for 20 ms, rosw at
-    rtol 1e-6, sampled at 200 kHz; returns (rpm, duration, record)."""
+    """The co-simulation tests' monolithic reference: tc-ffrb (with its thrust bearing and axial load, as the
+    decomposed system holds it) at a constant 20 krpm for 20 ms, rosw at rtol 1e-6, sampled at 200 kHz;
+    returns (rpm, duration, record)."""
     import dataclasses
 
-    from turbobearing.cosim.model_system import decomposed
     from turbobearing.model.loader import load_model
     from turbobearing.system.assembly import AssembledSystem
     from turbobearing.system.simulate import simulate
@@ -60,7 +59,7 @@ def ffrb_reference():
     model = load_model("tc-ffrb")
     w = rpm * math.pi / 30
     prof = dataclasses.replace(model.operation, speed_start=w, speed_end=w, duration=1.0)
-    return rpm, duration, simulate(AssembledSystem(decomposed(model), prof), duration, rtol=1e-6, sample_rate=200e3)
+    return rpm, duration, simulate(AssembledSystem(model, prof), duration, rtol=1e-6, sample_rate=200e3)
 
 
 @pytest.fixture(scope="session")

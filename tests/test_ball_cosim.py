@@ -1,8 +1,8 @@
 """The ball bearing as an FMU (BallBearingSFD.fmu) and tc-ball co-simulated against its monolithic run.
 
 References: the monolithic model (rosw, rtol 1e-6) on the same constant-speed run, through the rotor and
-bearing FMUs (interface coupling, the master's default; without the rotor's axial coordinate, which the
-decomposed system does not carry yet) and through the whole-system FMU (with it)."""
+bearing FMUs (interface coupling, the master's default; the rotor's axial coordinate coupled to the ball
+bearings' z inputs) and through the whole-system FMU."""
 
 from __future__ import annotations
 
@@ -57,10 +57,7 @@ def test_ball_bearing_fmu_validates_and_lists_its_variables(setup):
 
 
 def test_cosim_matches_monolithic(setup):
-    # the decomposed system has no axial coordinate yet (the balls carry their preload, not the thrust):
-    # its reference is the monolithic model without it
-    model, fmus, _ = setup
-    ref = _monolithic(model.without_axial())
+    model, fmus, ref = setup
     rec = cosimulate(model, fmus, T, 5e-6, "interface", operation_values(RPM, RPM, 1.0), inprocess=True)
     assert [ch for ch, _ in rec.channels] == [ch for ch, _ in ref.channels]  # the monolithic layout
     assert _err(rec, ref, NOSE) < 0.02

@@ -33,10 +33,11 @@ W = 20000 * math.pi / 30
 SCALE = {"m": 1e-7, "m/s": 1e-4, "rad/s": 10.0, "N": 1.0, "N/m": 1e4, "N.s/m": 10.0, "N.m": 1e-3}
 
 
-def _measured(c):
-    """{output: inputs whose perturbation (no step) changed it}."""
+def _measured(c, skip=()):
+    """{output: inputs whose perturbation (no step) changed it}; inputs named with a prefix in ``skip`` are
+    not perturbed."""
     outs = [i for i, v in enumerate(c.vars) if v.causality == "output"]
-    ins = [i for i, v in enumerate(c.vars) if v.causality == "input"]
+    ins = [i for i, v in enumerate(c.vars) if v.causality == "input" and not v.name.startswith(tuple(skip))]
     base = np.array(c.get(outs))
     found = {c.vars[o].name: set() for o in outs}
     for i in ins:
@@ -86,6 +87,33 @@ def test_bearing_dependencies_are_measured_and_declared(source, fmus, steady_jou
     fresh.initialize(0.0)
     fresh.set([fresh.vr(n) for n in kin], list(kin.values()))
     assert _measured(fresh)["force_mean.x"] >= {"journal.x", "shaft.speed"}
+
+
+def test_ball_bearing_axial_dependencies_are_measured_and_declared(fmus_tc_ball, steady_journal):
+    """The ball bearing on the rotor's axial coordinate: its axial force and k_zz, c_zz feed through from
+    journal.z (the balls' contact angles), and every measured dependency is declared."""
+    from turbobearing.cosim.bearing import BallSFDComponent
+
+    c = BallSFDComponent(read_model_text("tc-ball")[0])
+    c.initialize(0.0)
+    w = 30000 * math.pi / 30
+    x, y = steady_journal("tc-ball", 0, 30000.0)
+    kin = {"journal.x": x, "journal.y": y, "journal.vx": 1e-4, "journal.vy": -1e-4, "shaft.speed": w,
+           "journal.z": 2e-6, "journal.vz": 1e-4, "housing.z": 1e-7, "housing.vz": 1e-5}
+    c.set([c.vr(n) for n in kin], list(kin.values()))
+    for k in range(3):
+        c.step(k * 1e-5, 1e-5)
+    c.set([c.vr(n) for n in kin], list(kin.values()))
+    # the interface signals are not perturbed: without a step they reach nothing, but every evaluation of
+    # the ball equilibria starts from the one before (warm start), so any perturbation and its undoing
+    # move the outputs in their last digits
+    measured = _measured(c, skip=("interface.",))
+    declared = _declared_in(fmus_tc_ball / "BallBearingSFD.fmu")
+    assert declared == {v.name: set(v.depends_on) for v in c.vars if v.causality == "output"}
+    for out, ins in measured.items():
+        assert ins <= declared[out], (out, ins - declared[out])
+    assert measured["force.z"] >= {"journal.z", "housing.z", "journal.x"}
+    assert measured["stiffness.zz"] >= {"journal.z"}
 
 
 def test_rotor_dependencies_are_measured_and_declared(source, fmus):

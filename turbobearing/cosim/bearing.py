@@ -123,6 +123,7 @@ class BearingComponent(Component):
     fmu_name = ""  # its FMU's class (and file) name
     table = "bearing"  # the model file's table of its kind
     inputs = RADIAL_INPUTS  # the KIN entries it takes as inputs
+    optional = ()  # of those, KIN entries a host may leave unconnected although _KIN_REQUIRED says otherwise
     state_attributes = ("y", "h_int", "kin_eval", "state_ready", "start_kin", "work", "h_if", "work_if", "mean",
                         "jac_clock", "jac_clock_if")
     restore_attributes = ("y", "h_int", "h_if", "kin_eval", "mean", "state_ready", "start_kin", "jac_clock",
@@ -155,7 +156,8 @@ class BearingComponent(Component):
         self.i_speed = int(np.flatnonzero(self.inputs == BI.KIN_OMEGA)[0])
         names = tuple(KIN_NAMES[i] for i in self.inputs)
         self.kin_vrs = np.array([self.add(Var(KIN_NAMES[i], "input", _KIN_UNITS[i], _KIN_DESC[i], 0.0,
-                                              required=_KIN_REQUIRED[i])) for i in self.inputs])
+                                              required=_KIN_REQUIRED[i] and i not in self.optional))
+                                 for i in self.inputs])
         if self.radial:
             self.if_vrs = np.array([self.add(Var(n, "input", u, d, 0.0))
                                     for n, u, d in zip(IM.NAMES, IM.UNITS, IM.DESCRIPTIONS)])
@@ -200,6 +202,11 @@ class BearingComponent(Component):
         self.start_kin = None
         self.start_journal = None  # where the start puts the journal (init.steady = 1)
         self.at_start = False
+
+    @classmethod
+    def takes_z(cls) -> bool:
+        """The kind acts on the journal's z (an axial bearing, or a radial kind that carries axial load)."""
+        return BI.KIN_JZ in cls.inputs
 
     def _build(self, model):
         """The bearing object of this instance's table in ``model``."""
@@ -310,7 +317,9 @@ class BearingComponent(Component):
         self.start_journal = None
         if self.v[self.index["init.steady"]]:
             load = (self.v[self.index["init.load.x"]], self.v[self.index["init.load.y"]])
-            state, self.start_journal = self.bearing.start_state(load, speed, housing=(kin[BI.KIN_HX], kin[BI.KIN_HY]))
+            axial = {"z": float(kin[BI.KIN_JZ] - kin[BI.KIN_HZ])} if self.has_z else {}  # a radial kind on z
+            state, self.start_journal = self.bearing.start_state(load, speed, housing=(kin[BI.KIN_HX], kin[BI.KIN_HY]),
+                                                                 **axial)
             return state
         return self.bearing.initial_state(speed)
 
@@ -507,6 +516,9 @@ class BallSFDComponent(BearingComponent):
     fmu_name = "BallBearingSFD"
     steady_start = " (ball set deflected, cartridge seated in the damper)"
     rest_start = "cartridge centred, journal on its axis"
+    # the rotor's axial coordinate (the balls carry the thrust); unconnected: the journal at z = 0
+    inputs = RADIAL_INPUTS + (BI.KIN_JZ, BI.KIN_JVZ, BI.KIN_HZ, BI.KIN_HVZ)
+    optional = (BI.KIN_JZ, BI.KIN_JVZ)
 
     def _race_check(self, kin) -> None:
         # the inner race may not move so far in the cartridge that the balls leave the grooves

@@ -48,6 +48,9 @@ from turbobearing.system.assembly import pack_system, state_scales
 # exact to the integrator's accuracy
 JX, JY, CLOCK, CLOCK2, IMPX, IMPY = range(6)
 N_LOCAL = 6
+# a bearing that carries axial load (``carries_axial``: ball bearings) also sees the journal's z, held
+# on the rotor's line over the step (no mass: the axial coupling is the rotor's linearised one)
+JZ = N_LOCAL
 
 # names and units of the interface signals (rotor outputs "<station>.<name>", bearing inputs "<name>")
 ACCEL = ("interface.acceleration.x", "interface.acceleration.y")
@@ -75,35 +78,36 @@ I_ACC, I_RATE, I_END, I_HOR, I_G, I_LK, I_LC = 0, 2, 4, 6, 7, 11, 15
 
 
 class _Journal:
-    """The local model's 'rotor' for ``pack_system``: five coordinates, matrices written every step."""
+    """The local model's 'rotor' for ``pack_system``: ``N_LOCAL`` coordinates (and ``JZ`` with
+    ``axial``), matrices written every step."""
 
-    n_dof = N_LOCAL
-
-    def __init__(self, node):
+    def __init__(self, node, axial=False):
         self.node = node
-        z = np.zeros((N_LOCAL, N_LOCAL))
-        self.M, self.K, self.C, self.G, self.K_spin = np.eye(N_LOCAL), z, z, z, z
+        self.n_dof = N_LOCAL + int(axial)
+        z = np.zeros((self.n_dof, self.n_dof))
+        self.M, self.K, self.C, self.G, self.K_spin = np.eye(self.n_dof), z, z, z, z
+        self.coords = {"x": JX, "y": JY, "z": JZ} if axial else {"x": JX, "y": JY}
 
     def unbalance_force(self, *args):
-        return np.zeros(N_LOCAL)
+        return np.zeros(self.n_dof)
 
     def gravity_force(self, gravity):
-        return np.zeros(N_LOCAL)
+        return np.zeros(self.n_dof)
 
     def dof(self, node, name):
-        return {"x": JX, "y": JY}.get(name, -1) if node == self.node else -1
+        return self.coords.get(name, -1) if node == self.node else -1
 
 
 class JournalModel:
     """A bearing on the local journal model; ``S`` is the compiled system, ``y`` its state
-    [q (5), q̇ (5), φ, Ω, bearing states]."""
-
-    n = N_LOCAL
+    [q (n), q̇ (n), φ, Ω, bearing states]; n = ``N_LOCAL``, plus ``JZ`` for a bearing that carries axial
+    load."""
 
     def __init__(self, bearing, gravity):
         self.bearing = bearing
-        self.S, soff, ooff = pack_system(_Journal(bearing.node), [bearing], [], SpeedProfile.constant(0.0, 1.0), 0.0,
-                                         gravity)
+        journal = _Journal(bearing.node, getattr(bearing, "carries_axial", False))
+        self.n = journal.n_dof
+        self.S, soff, ooff = pack_system(journal, [bearing], [], SpeedProfile.constant(0.0, 1.0), 0.0, gravity)
         self.A, self.Minv, self.V = self.S[0], self.S[1], self.S[2]
         self.A[:] = 0.0
         self.Minv[:] = 0.0
@@ -119,10 +123,11 @@ class JournalModel:
 
     def state_scales(self) -> np.ndarray:
         """Journal as the rotor's (1 µm, 1 µm at 2 kHz); clock exact; impulse left to the force's accuracy."""
-        n = N_LOCAL
+        n = self.n
         sc = np.ones(self.y.size)
-        sc[[JX, JY]] = 1e-6
-        sc[[n + JX, n + JY]] = 1e-6 * 2 * np.pi * 2000.0
+        journal = [JX, JY] + ([JZ] if n > N_LOCAL else [])
+        sc[journal] = 1e-6
+        sc[[n + j for j in journal]] = 1e-6 * 2 * np.pi * 2000.0
         sc[[CLOCK, n + CLOCK, CLOCK2, n + CLOCK2]] = 1e6
         sc[[IMPX, IMPY, n + IMPX, n + IMPY]] = 1e6
         sc[self.s0:] = state_scales(self.bearing)
@@ -173,7 +178,7 @@ def bearing_step(kind, p, ws, yb, kin, dstate, out, limits, S, y, s0, t, h, h_in
     if not (status == I.STATUS_DONE or (status == I.STATUS_UNDERFLOW and completed(t + h, tt))):
         return status, tt, h_int
     h_next = finish_call(stats, steps0, jacs0, h, jac_clock, wst, True)
-    n = N_LOCAL
+    n = int(S[R.S_SCAL][R.SC_N])
     yb[1] = kin[BI.KIN_OMEGA]
     yb[2:] = y[s0:]
     mean[0] = y[n + IMPX] / h
@@ -181,6 +186,9 @@ def bearing_step(kind, p, ws, yb, kin, dstate, out, limits, S, y, s0, t, h, h_in
     kin[BI.KIN_JX], kin[BI.KIN_JY], kin[BI.KIN_JVX], kin[BI.KIN_JVY] = y[JX], y[JY], y[n + JX], y[n + JY]
     kin[BI.KIN_HX] += kin[BI.KIN_HVX] * h
     kin[BI.KIN_HY] += kin[BI.KIN_HVY] * h
+    if n > N_LOCAL:  # the journal's z on its line, the housing's moved on
+        kin[BI.KIN_JZ], kin[BI.KIN_JVZ] = y[JZ], y[n + JZ]
+        kin[BI.KIN_HZ] += kin[BI.KIN_HVZ] * h
     for i in range(out.size):
         out[i] = bout[i]
         if not math.isfinite(out[i]):
@@ -249,9 +257,13 @@ def _signals(t, y, S, ooff, dy, dy1, y1, bout, bout1, out, horizon, y_end):
 @njit(cache=True)
 def _start_step(S, y, s0, t, kin, sig, states):
     A, Minv, V, scal, ext = S[0], S[1], S[2], S[R.S_SCAL], S[R.S_EXT]
-    n = N_LOCAL
+    n = int(scal[R.SC_N])
     y[:] = 0.0
     y[JX], y[JY], y[n + JX], y[n + JY] = kin[0], kin[1], kin[2], kin[3]
+    if n > N_LOCAL:
+        y[JZ], y[n + JZ] = kin[BI.KIN_JZ], kin[BI.KIN_JVZ]
+        ext[0, R.EXT_HZ] = kin[BI.KIN_HZ]
+        ext[0, R.EXT_HVZ] = kin[BI.KIN_HVZ]
     y[n + CLOCK] = 1.0
     y[2 * n + 1] = kin[4]
     y[s0:] = states

@@ -11,8 +11,8 @@ The rotor's axial coordinate: an axial bearing's FMU takes the collar's ``journa
 the shaft speed and returns ``force.z`` and ``friction_torque``; with every method but Jacobi and
 Gauss-Seidel also its ``stiffness.zz`` and ``damping.zz``, so the rotor integrates the axial force
 linearised over the step (the interface coupling's local journal model is lateral: axially it is the
-implicit coupling). A model whose radial bearings carry axial load (ball bearings) is still decomposed
-without its axial coordinate (``decomposed``).
+implicit coupling). A radial bearing kind that carries axial load (ball bearings: its component takes
+``journal.z``) is wired the same way on the axial coordinate, besides its lateral wiring.
 """
 
 from __future__ import annotations
@@ -35,16 +35,6 @@ AXIAL_JOURNAL = ("journal.z", "journal.vz")
 AXIAL_COEFS = ("stiffness.zz", "damping.zz")
 
 
-def decomposed(model):
-    """The model as the decomposed co-simulation holds it: with its axial coordinate, bearings and load,
-    except where a radial bearing kind carries axial load (its FMU takes no axial motion yet)."""
-    from turbobearing.bearings.specs import BallSFDSpec
-
-    if any(isinstance(b, BallSFDSpec) for b in model.bearings):
-        return model.without_axial()
-    return model
-
-
 def bearing_fmus() -> dict[str, str]:
     """Bearing kind -> its FMU file (from ``bearing.BEARING_COMPONENTS``)."""
     from turbobearing.cosim.bearing import BEARING_COMPONENTS
@@ -55,7 +45,6 @@ def bearing_fmus() -> dict[str, str]:
 def fmu_files(model) -> list[str]:
     """The FMU files a model's co-simulation needs (one per bearing kind, the rotor, the whole system)."""
     kinds = bearing_fmus()
-    model = decomposed(model)
     return (sorted({kinds[b.kind] for b in model.bearings + model.axial_bearings if b.kind in kinds})
             + [ROTOR_FMU, SYSTEM_FMU])
 
@@ -63,8 +52,9 @@ def fmu_files(model) -> list[str]:
 def system_for_model(model, fmu_dir, step=1e-5, method="interface", operation=None) -> System:
     """``model``: a SystemModel; ``operation``: rotor start values overriding the speed programme
     (e.g. {"operation.from_rpm": 60000.0, ...})."""
+    from turbobearing.cosim.bearing import BEARING_COMPONENTS
+
     fmu_dir = Path(fmu_dir)
-    model = decomposed(model)
     data = tomllib.loads(model.source)
     sysm = System(name=model.name, step=step, method=method)
     rotor_start = dict(operation or {})
@@ -82,6 +72,8 @@ def system_for_model(model, fmu_dir, step=1e-5, method="interface", operation=No
         for q in JOURNAL:
             sysm.connect(f"rotor.{b.name}.{q}", f"{b.name}.{q}")
         sysm.connect("rotor.shaft.speed", f"{b.name}.shaft.speed")
+        if model.axial and BEARING_COMPONENTS[b.kind].takes_z():  # the balls on the axial coordinate
+            _connect_axial(sysm, b.name)
         if method == "interface":  # the rotor's journal model in, the step's mean force out
             for q in INTERFACE:
                 sysm.connect(f"rotor.{b.name}.{q}", f"{b.name}.{q}")
@@ -98,18 +90,24 @@ def system_for_model(model, fmu_dir, step=1e-5, method="interface", operation=No
         start = {p.name: p.start for p in mp.bearing_parameters(data, i, "axial_bearing")}
         start["bearing.index"] = i
         sysm.add_component(b.name, fmu_dir / fmus[b.kind], **start)
-        for q in AXIAL_JOURNAL:
-            sysm.connect(f"rotor.{b.name}.{q}", f"{b.name}.{q}")
+        _connect_axial(sysm, b.name)
         sysm.connect("rotor.shaft.speed", f"{b.name}.shaft.speed")
-        for q in ("force.z", "friction_torque") + AXIAL_COEFS:
-            sysm.connect(f"{b.name}.{q}", f"rotor.{b.name}.{q}")
+        sysm.connect(f"{b.name}.friction_torque", f"rotor.{b.name}.friction_torque")
     return sysm
+
+
+def _connect_axial(sysm, name) -> None:
+    """Bearing ``name`` on the rotor's axial coordinate: the journal's z motion in, the axial force and its
+    linearisation back."""
+    for q in AXIAL_JOURNAL:
+        sysm.connect(f"rotor.{name}.{q}", f"{name}.{q}")
+    for q in ("force.z",) + AXIAL_COEFS:
+        sysm.connect(f"{name}.{q}", f"rotor.{name}.{q}")
 
 
 def record_map(model) -> list[tuple[str, str, str]]:
     """(results channel, unit, "component.variable") in the monolithic model's channel order (of the
-    ``decomposed`` model; the axial load's channels from the rotor, which computes it)."""
-    model = decomposed(model)
+    model; the axial load's channels from the rotor, which computes it)."""
     system = AssembledSystem(model, n_modes=None)
     inner = {b.name for b in system.bearings[len(model.bearings) + len(model.axial_bearings):]}
     out = []

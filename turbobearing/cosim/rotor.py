@@ -39,7 +39,6 @@ from turbobearing.cosim import modelparams as mp
 from turbobearing.cosim.stepping import advance, max_steps_var, new_jac_clock
 from turbobearing.cosim.bearing import output_description
 from turbobearing.cosim.component import Component, Var, fmi_unit
-from turbobearing.cosim.model_system import decomposed
 from turbobearing.model.loader import parse_model
 from turbobearing.system import integrators as I
 from turbobearing.system.assembly import DEFAULT_MODES, AssembledSystem
@@ -60,7 +59,7 @@ class RotorComponent(Component):
         self.source = model_source
         data = tomllib.loads(model_source)
         self.model_params = mp.with_ranges(mp.rotor_parameters(data), model_source)
-        model = decomposed(parse_model(model_source, "<embedded model>"))
+        model = parse_model(model_source, "<embedded model>")
         self.stations = [b.name for b in model.bearings]
         self.points = [p.name for p in model.outputs]
         # the bearings acting on the rotor's axial coordinate: the axial ones (after the radial ones, as in
@@ -156,7 +155,7 @@ class RotorComponent(Component):
     def _initialize(self) -> None:
         values = {p.name: self.v[self.index[p.name]] for p in self.model_params}
         text = mp.model_text(self.source, self.model_params, values)
-        model = decomposed(parse_model(text, "rotor parameters"))
+        model = parse_model(text, "rotor parameters")
         self.model = model
         n_modes = int(self.v[self.index["solver.n_modes"]])
         self.system = AssembledSystem(model, n_modes=n_modes, external_bearings=True)

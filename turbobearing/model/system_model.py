@@ -36,8 +36,8 @@ class SystemModel:
     axial: bool = True  # False: no axial coordinate (the ball bearings at their preload, z held at 0)
 
     def without_axial(self) -> "SystemModel":
-        """The model without its axial bearings, load and coordinate (the rotor FMU of a co-simulation:
-        the axial kinds have no FMU of their own yet, so the decomposed system leaves them out)."""
+        """The model without its axial bearings, load and coordinate (a radial-only study of the same
+        rotor)."""
         return replace(self, axial_bearings=(), axial_load=None, axial=False)
 
     def output(self, name: str) -> OutputPoint:
