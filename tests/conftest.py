@@ -14,6 +14,11 @@ from pathlib import Path
 
 import pytest
 
+try:
+    import fcntl
+except ImportError:  # Windows: no lock, at worst two workers build the same FMUs
+    fcntl = None
+
 REPO = Path(__file__).resolve().parents[1]
 
 
@@ -23,8 +28,14 @@ def _built_fmus(model="tc-ffrb") -> Path:
 
     suffix = "" if model == "tc-ffrb" else f"-{model}"
     dest = Path(tempfile.gettempdir()) / f"turbobearing-test-fmus-{build.code_tag()}{suffix}"
-    if not all((dest / f"{n}.fmu").is_file() for n in build.fmus_for(load_model(model))):
-        build.build_all(dest, model=model, check=False)
+    names = build.fmus_for(load_model(model))
+    # pytest-xdist workers share the folder: the first builds while the others wait on the lock, then find
+    # the FMUs there (a build writes each FMU atomically, so an unlocked race would only build twice).
+    with open(f"{dest}.lock", "w") as lock:
+        if fcntl is not None:
+            fcntl.flock(lock, fcntl.LOCK_EX)
+        if not all((dest / f"{n}.fmu").is_file() for n in names):
+            build.build_all(dest, model=model, check=False)
     return dest
 
 

@@ -21,3 +21,26 @@ def test_prune_keeps_recent_generations_and_drops_old_or_surplus_ones(tmp_path):
     # the newest survive: current plus the KEEP - 1 most recently used others
     newest = sorted((n for n in ages if n != "current"), key=ages.get)[:nc.KEEP - 1]
     assert left == {"current", *newest}
+
+
+
+def test_a_copy_of_the_same_sources_finds_their_compilation(tmp_path):
+    """The checkout pytest imports and the installed copy a console script or FMU imports are the same
+    sources at two paths: the copy loads what this process compiled (numba's own locator would compile
+    everything again, keyed by the absolute path and stamped by modification time)."""
+    import shutil
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    from turbobearing.lubricant import walther_nu
+
+    walther_nu(0.8, 3.5, 350.0)  # compiled or loaded here, so in this sources' cache either way
+    copy = tmp_path / "copy"
+    shutil.copytree(Path(nc.__file__).resolve().parent, copy / "turbobearing", ignore=shutil.ignore_patterns("__pycache__"))
+    probe = ("import turbobearing; from turbobearing.lubricant import walther_nu; walther_nu(0.8, 3.5, 350.0); "
+             "print(turbobearing.__file__, sum(walther_nu.stats.cache_hits.values()), sum(walther_nu.stats.cache_misses.values()))")
+    out = subprocess.run([sys.executable, "-c", probe], cwd=copy, env=dict(os.environ, PYTHONPATH=str(copy)),
+                         capture_output=True, text=True, check=True).stdout.split()
+    assert out[0].startswith(str(copy))
+    assert out[1:] == ["1", "0"]  # loaded, not compiled
