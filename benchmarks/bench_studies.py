@@ -6,7 +6,9 @@
 ``efficiency``: the same constant-speed sweep of tc-ffrb (short-bearing films, 60 ... 150 krpm) run
 serially in this process (after one warm-up case) and on a local Dask cluster, side by side; prints
 both wall times, the speed-up of the case phase (first submit to last result) and of the whole call
-(cluster start and worker imports included), and the load average before and after.
+(cluster start and worker imports included), and the load average before and after. Then the machine's
+own ceiling without Dask: the same cases split over ``--workers`` plain processes started together
+(each warmed first, then released at once), so a loss that is not Dask's shows as the same speed-up.
 
 ``cost``: one tc-ffrb-grooved case at ``--speed`` simulated for ``--simulated`` s and twice that (after a warm-up)
 with direct Reynolds inner films on 121 x 21 and 61 x 11 (outer films: the combined database), and
@@ -18,6 +20,7 @@ settling + 0.15 s steady record per case) on N workers.
 from __future__ import annotations
 
 import argparse
+import multiprocessing
 import os
 import shutil
 import tempfile
@@ -54,8 +57,27 @@ def efficiency(a):
     end = max(t for t, s in marks if s.startswith("["))
     cases = end - start
     print(f"serial: {serial:.1f} s; dask, {a.workers} workers: {total:.1f} s in all, {cases:.1f} s from first submit "
-          f"to last result; speed-up {serial / cases:.2f}x (cases), {serial / total:.2f}x (whole call); after: {load()}")
+          f"to last result; speed-up {serial / cases:.2f}x (cases), {serial / total:.2f}x (whole call); {load()}", flush=True)
+    ctx = multiprocessing.get_context("spawn")
+    with ctx.Manager() as manager, ctx.Pool(a.workers) as pool:
+        start = manager.Barrier(a.workers)  # perf_counter is the system's monotonic clock: spans compare
+        spans = pool.starmap(_plain_share, [(speeds[i::a.workers], str(tmp / f"plain{i}"), a.duration, start)
+                                            for i in range(a.workers)])
+    plain = max(e for _, e, _ in spans) - min(b for b, _, _ in spans)
+    alone = ", ".join(f"{e - b:.1f} s for {n}" for b, e, n in spans)
+    print(f"{a.workers} plain processes at once: {plain:.1f} s ({alone} cases); speed-up {serial / plain:.2f}x; "
+          f"after: {load()}")
     shutil.rmtree(tmp, ignore_errors=True)
+
+
+def _plain_share(speeds, out, duration, start):
+    """One plain process's share of the sweep, timed from the moment every process is warm."""
+    quiet = lambda s: None  # noqa: E731
+    sweep("tc-ffrb", [speeds[0]], Path(out) / "warm", duration=0.01, workers=0, figures=False, say=quiet)
+    start.wait()
+    t0 = time.perf_counter()
+    sweep("tc-ffrb", speeds, Path(out) / "cases", duration=duration, workers=0, figures=False, say=quiet)
+    return t0, time.perf_counter(), len(speeds)
 
 
 def _one(text, speed, simulated, film=None):

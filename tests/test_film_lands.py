@@ -77,6 +77,20 @@ def test_the_reynolds_film_shears_its_lands_not_the_deep_supply_groove(films):
     assert power["short"] == pytest.approx(power["reynolds"], rel=0.03)
 
 
+@pytest.mark.parametrize("eps, p_s, rel", [(0.05, PS, 0.005), (0.46, PS, 0.005), (0.46, 0.1 * PS, 0.04)])
+def test_fed_table_lands_shear_as_the_reynolds_film(films, eps, p_s, rel):
+    """The supply fills the tables' cavitated zone: fed table lands' friction power with the Reynolds film's
+    (with the unfed solution's shear they were 2 % / 15 % / 12 % below)."""
+    power = {}
+    for name in ("reynolds", "database"):
+        model, prm, ws = films[name]
+        out = np.zeros(o.N_OUT)
+        grooved_film(model, W / L, eps * C, 0.0, 0.0, 0.0, OMEGA, 0.0, D, L, C, MU, p_s, prm, ws, out)
+        power[name] = out[o.POWER]
+        assert out[o.T_OUTER] - out[o.T_INNER] > 0.0  # the shear drags the housing side along
+    assert power["database"] == pytest.approx(power["reynolds"], rel=rel)
+
+
 def test_whole_bearing_outer_film_fast_against_reynolds():
     """tc-ffrb turbine bearing at 50 krpm: the short grooved lands against the direct Reynolds outer film
     (121×81) in the whole bearing: outer ε, ring speed ratio and power loss within 5 % (they were 14 %, 18 %
