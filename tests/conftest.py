@@ -171,3 +171,31 @@ def console_script() -> Path:
             pytest.skip("turbobearing is not installed (pip install .)")
         exe = Path(found)
     return exe
+
+
+def _exact_hertz(load, rx, ry, e_eff):
+    """Hertz's solution with the complete elliptic integrals: eccentricity e from
+    Ry/Rx = (E(e)/(1 − e²) − K(e)) / (K(e) − E(e)) (Ry ≥ Rx), then the same closed forms with E(e), K(e)."""
+    from scipy.optimize import brentq
+    from scipy.special import ellipe, ellipk
+
+    ratio = ry / rx
+
+    def f(m):  # m = e²
+        return (ellipe(m) / (1.0 - m) - ellipk(m)) / (ellipk(m) - ellipe(m)) - ratio
+
+    m = brentq(f, 1e-12, 1.0 - 1e-15, xtol=1e-15)
+    k = 1.0 / math.sqrt(1.0 - m)
+    big_e, big_k = ellipe(m), ellipk(m)
+    r = 1.0 / (1.0 / rx + 1.0 / ry)
+    a = (6.0 * k * k * big_e * load * r / (math.pi * e_eff)) ** (1 / 3)
+    b = (6.0 * big_e * load * r / (math.pi * k * e_eff)) ** (1 / 3)
+    delta = big_k * (9.0 / (2.0 * big_e * r) * (load / (math.pi * k * e_eff)) ** 2) ** (1 / 3)
+    return k, a, b, delta, 3.0 * load / (2.0 * math.pi * a * b)
+
+
+@pytest.fixture(scope="session")
+def exact_hertz():
+    """Hertz's point contact with the complete elliptic integrals (the reference for the Hamrock–Brewe
+    fits): ``exact_hertz(load, rx, ry, e_eff)`` → (k, a, b, δ, p_max), E' Hamrock's effective modulus."""
+    return _exact_hertz

@@ -11,7 +11,7 @@ from scipy.optimize import brentq
 
 from turbobearing.bearings import ball_sfd as B
 from turbobearing.bearings.factory import build_bearing, build_bearings
-from turbobearing.bearings.interface import OUT_FX, OUT_FY, kinematics
+from turbobearing.bearings.interface import N_FORCE, OUT_FX, OUT_FY, kinematics
 from turbobearing.errors import ModelFileError
 from turbobearing.model.loader import load_model, parse_model, read_model_text
 from turbobearing.units import RPM
@@ -201,6 +201,77 @@ def test_steady_state_carries_the_load_and_seats_the_cartridge(pair):
     assert o["damper.contact"] == 1.0 and o["damper.eps"] > 0.99 and ss.state[B.S_Y] < 0.0
 
 
+def caged(spec, clearance=20e-6, mass=4e-3):
+    """The bearing with ball–cage contacts ([bearing.cage])."""
+    from turbobearing.bearings.specs import CageSpec
+
+    return build_bearing(dataclasses.replace(spec, cage=CageSpec(pocket_clearance=clearance, mass=mass)))
+
+
+def test_cage_pocket_contact_is_hertz_and_acts_on_ball_and_cage_alike(tc_ball, exact_hertz):
+    """A ball pressed δ into its pocket (a radial cylinder of radius D/2 + c, seed 004 § 3.1/3.4) carries
+    the exact Hertz load of a sphere in a concave cylinder (complete elliptic integrals; the Hamrock–Brewe
+    fits within 4 %, Q ∝ δ^1.5 exactly), and the cage feels it: J ω̇ = r_m F; the ball gives way against
+    its race traction at the rate the creep law sets."""
+    from turbobearing.bearings.ball_contact import effective_modulus
+
+    spec = tc_ball.bearings[0]
+    c = 100e-6  # Ry/Rx = 29 (the fits hold to ~50; a 20 µm play conforms to 140: +8 % in K)
+    b = caged(spec, clearance=c)
+    assert b.state_names[B.S_WCAGE] == "cage.speed" and b.n_states == 8 + spec.ball_count
+    w = 30000 * RPM
+    st = b.axial_start_state(0.0, w)
+    r_m, d = 0.5 * spec.pitch_diameter, spec.ball_diameter
+    e_eff = effective_modulus(spec.elastic_modulus, spec.poisson_ratio, 208e9, 0.3)
+    kin = kinematics(speed=w)
+    forces = []
+    for delta in (2e-6, 4e-6):
+        st[B.S_POCKET + 3] = c + delta  # ball 3 runs ahead of its pocket's centre
+        ds, out = b.evaluate(st, kin)
+        o = b.outputs_dict(out)
+        f = o["cage.pocket_force"]
+        forces.append(f)
+        rx, ry = 1.0 / (2.0 / d - 1.0 / (0.5 * d + c)), 0.5 * d
+        unit = exact_hertz(1.0, *sorted((rx, ry)), e_eff)[3]  # exact approach under 1 N
+        assert f == pytest.approx((delta / unit) ** 1.5, rel=0.04)
+        assert o["cage.pocket_contacts"] == 1 and o["cage.pocket_pressure"] > 0.0
+        assert ds[B.S_WCAGE] == pytest.approx(r_m * f / (4e-3 * r_m**2), rel=1e-12)
+        # the other balls follow their kinematic speed relative to the cage; ball 3 is held back
+        assert ds[B.S_POCKET + 3] < ds[B.S_POCKET + 4]
+        assert o["cage.drive_power"] > 0.0 and o["cage.power_loss"] > 0.0
+    assert forces[1] / forces[0] == pytest.approx(2.0**1.5, rel=1e-9)
+
+
+def test_cage_contacts_conserve_energy(tc_ball):
+    """Integrating one caged bearing (journal held 8 µm off centre at 30 krpm: the balls' speeds differ
+    around the load zone and they run into their pockets): the power the balls put into the pockets goes
+    into the cage's kinetic energy, the pockets' elastic energy and the creep loss, to 1e-3."""
+    from scipy.integrate import solve_ivp
+
+    spec = tc_ball.bearings[0]
+    b = caged(spec, clearance=5e-6, mass=2e-3)
+    w = 30000 * RPM
+    kin = kinematics((0.0, -8e-6, 0.0, 0.0), w)
+    ws = b.workspace()
+    st0 = b.axial_start_state(0.0, w)
+    st0[B.S_Y] = -2e-6
+    j_cage = 2e-3 * (0.5 * spec.pitch_diameter) ** 2
+
+    o = N_FORCE + b.diag_names.index("cage.drive_power")
+
+    def rhs(t, y):
+        ds, out = b.evaluate(y[:-2], kin, ws)
+        return np.concatenate([ds, [out[o], out[o + 1]]])  # drive power, creep loss
+
+    sol = solve_ivp(rhs, (0.0, 3e-3), np.concatenate([st0, [0.0, 0.0]]), method="Radau", rtol=1e-9, atol=1e-13)
+    assert sol.success
+    y0, y1 = sol.y[:, 0], sol.y[:, -1]
+    energy = [b.outputs(y[:-2], kin)["cage.pocket_energy"] + 0.5 * j_cage * y[B.S_WCAGE] ** 2 for y in (y0, y1)]
+    drive, loss = y1[-2], y1[-1]
+    assert drive > 0.0 and loss > 0.0 and max(b.outputs(y[:-2], kin)["cage.pocket_contacts"] for y in sol.y.T) >= 1
+    assert energy[1] - energy[0] + loss == pytest.approx(drive, rel=1e-3)
+
+
 def _tc_ball_with(old, new):
     text = read_model_text("tc-ball")[0]
     assert old in text
@@ -216,6 +287,8 @@ def _tc_ball_with(old, new):
     ("pitch_diameter_mm = 24.0", "inner_raceway_diameter_mm = 18.4\nouter_raceway_diameter_mm = 29.5", "diameter_mm"),
     ("speed_rpm = [10000.0, 20000.0,", "speed_rpm = [10000.0, 10000.0,", "speed_rpm"),
     ('thrust_direction = "-z"', 'thrust_direction = "up"', "thrust_direction"),
+    ("[bearing.damper]", "[bearing.cage]\npocket_clearance_um = 1200.0\nmass_g = 4.0\n[bearing.damper]", "cage.pocket_clearance"),
+    ("[bearing.damper]", "[bearing.cage]\npocket_clearance_um = 50.0\n[bearing.damper]", "mass_g"),
 ])
 def test_bad_ball_bearing_input_names_the_key(old, new, key):
     with pytest.raises(ModelFileError, match=key):

@@ -6,8 +6,6 @@ import math
 
 import numpy as np
 import pytest
-from scipy.optimize import brentq
-from scipy.special import ellipe, ellipk
 
 from turbobearing.bearings import sfd
 from turbobearing.bearings.ball import ehl_film_thickness, hertz_point_contact
@@ -17,26 +15,8 @@ from turbobearing.errors import ParameterError
 E_STEEL, NU_STEEL = 208e9, 0.3
 
 
-def exact_hertz(load, rx, ry, e_eff):
-    """Hertz's solution with the complete elliptic integrals: eccentricity e from
-    Ry/Rx = (E(e)/(1 − e²) − K(e)) / (K(e) − E(e)) (Ry ≥ Rx), then the same closed forms with E(e), K(e)."""
-    ratio = ry / rx
-
-    def f(m):  # m = e²
-        return (ellipe(m) / (1.0 - m) - ellipk(m)) / (ellipk(m) - ellipe(m)) - ratio
-
-    m = brentq(f, 1e-12, 1.0 - 1e-15, xtol=1e-15)
-    k = 1.0 / math.sqrt(1.0 - m)
-    big_e, big_k = ellipe(m), ellipk(m)
-    r = 1.0 / (1.0 / rx + 1.0 / ry)
-    a = (6.0 * k * k * big_e * load * r / (math.pi * e_eff)) ** (1 / 3)
-    b = (6.0 * big_e * load * r / (math.pi * k * e_eff)) ** (1 / 3)
-    delta = big_k * (9.0 / (2.0 * big_e * r) * (load / (math.pi * k * e_eff)) ** 2) ** (1 / 3)
-    return k, a, b, delta, 3.0 * load / (2.0 * math.pi * a * b)
-
-
 @pytest.mark.parametrize("ratio", [2.0, 4.0, 12.0, 30.0, 50.0])
-def test_hertz_matches_the_exact_elliptic_integral_solution(ratio):
+def test_hertz_matches_the_exact_elliptic_integral_solution(ratio, exact_hertz):
     # a ball (r = 3 mm) in a conforming groove, Ry/Rx from 2 to 50 (ball-raceway contacts: 10-40;
     # the approximations drift beyond, 3 % in δ at 80)
     rx = 2.1e-3

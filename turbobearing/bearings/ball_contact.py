@@ -48,6 +48,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numpy as np
 from numba import njit
 
 from turbobearing.errors import ParameterError, check_range
@@ -81,7 +82,7 @@ def hertz_semi_axes(load, k, e_bar, r, e_eff):
     """(a, b, p_max) of the contact ellipse under ``load`` (a ≥ b; p_max = 3Q/(2π a b))."""
     if load <= 0.0:
         return 0.0, 0.0, 0.0
-    b = (6.0 * e_bar * load * r / (math.pi * e_eff * k)) ** (1.0 / 3.0)
+    b = np.cbrt(6.0 * e_bar * load * r / (math.pi * e_eff * k))
     a = k * b
     return a, b, 3.0 * load / (2.0 * math.pi * a * b)
 

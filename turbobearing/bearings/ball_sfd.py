@@ -30,7 +30,10 @@ and the cage angle. Per evaluation:
 * the cartridge: m_c r̈ = Σ (ball forces on the outer race) + F_damper − m_c g ŷ, with the damper a film
   of ``turbobearing.film`` at w_in = w_out = 0 (asperity contact and its flag at the wall);
 * the friction power P is paid by the shaft: friction torque −P/Ω on the journal, +P/Ω on the housing
-  (through the anti-rotation pin). No ball spin dynamics: no gyroscopic moment, no ball–cage contacts.
+  (through the anti-rotation pin). No ball spin dynamics: no gyroscopic moment;
+* with ``[bearing.cage]`` the cage is a body with its own speed and each ball a place in its pocket: Hertz
+  pocket contacts (seed 004 § 3.4) drive the cage and hold the ball back against its race traction
+  (linear creep), docs/ball-bearing.md.
 """
 
 from __future__ import annotations
@@ -58,11 +61,15 @@ from turbobearing.film.dispatch import FILM_MODEL_IDS, film_kernel
  P_R_I, P_R_O, P_EEFF, P_FC_I, P_FM_I, P_FC_O, P_FM_O, P_XI_I, P_XI_O, P_SIGMA, P_MU_T,
  P_K_S, P_RHOC_S, P_K_OIL, P_MBALL, P_DIR, P_MASS, P_G, P_DD, P_DL, P_DC, P_DMU, P_PS, P_DMODEL,
  P_DOFF, P_DLEN, P_DA0, P_S0, P_AXDRAG, P_STOP_K, P_STOP_KE, P_STOP_EB, P_STOP_R,
- P_STOP_E, P_PERBALL, P_T_OIL) = range(50)
-N_HEAD = 50
+ P_STOP_E, P_PERBALL, P_T_OIL, P_CAGE_K, P_CAGE_KE, P_CAGE_EB, P_CAGE_R, P_CAGE_E, P_CAGE_C, P_CAGE_J,
+ P_CAGE_OUT) = range(58)
+N_HEAD = 58
 
 # --- states ---------------------------------------------------------------------------------------
 S_X, S_Y, S_VX, S_VY, S_CAGE, S_Z, S_VZ = range(7)
+# with ball–cage contacts ([bearing.cage]): the cage's speed, then each ball's pocket offset (arc length of
+# its centre ahead of its pocket's centre on the pitch circle)
+S_WCAGE, S_POCKET = 7, 8
 STATE_NAMES = ("cartridge.x", "cartridge.y", "cartridge.vx", "cartridge.vy", "cage.angle", "cartridge.z", "cartridge.vz")
 STATE_UNITS = ("m", "m", "m/s", "m/s", "rad", "m", "m/s")
 
@@ -92,15 +99,25 @@ D_RACE_O = D["outer.load"]
  D_UNLOADED) = [D[n] for n, _ in _SUMMARY[2 * N_RQ:]]
 D_BALLS = N_FORCE + N_SUMMARY  # per ball j: inner quantities at D_BALLS + 2 N_RQ j, outer after them
 
+# the ball–cage contacts' diagnostics (after the per-ball ones), with [bearing.cage] only
+CAGE_QUANTITIES = (("cage.pocket_force", "N"), ("cage.pocket_pressure", "Pa"), ("cage.pocket_contacts", "-"),
+                   ("cage.drive_power", "W"), ("cage.power_loss", "W"), ("cage.pocket_energy", "J"))
+(C_FORCE, C_PMAX, C_COUNT, C_DRIVE, C_LOSS, C_ENERGY) = range(len(CAGE_QUANTITIES))
+# the slide-to-roll ratio at which a ball's race traction reaches μ(Q_i + Q_o) (linear creep below: the
+# EHL traction curve's initial slope, ~1 % slip)
+CREEP_SRR = 0.01
+
 NEWTON_MAX = 60
 
 
-def diagnostics(ball_count: int, per_ball: bool) -> tuple[tuple[str, ...], tuple[str, ...]]:
+def diagnostics(ball_count: int, per_ball: bool, cage: bool = False) -> tuple[tuple[str, ...], tuple[str, ...]]:
     """(names, units) of the diagnostics of a bearing with ``ball_count`` balls."""
     items = list(_SUMMARY)
     if per_ball:
         for j in range(ball_count):
             items += [(f"ball{j}.{race}.{q}", u) for race in ("inner", "outer") for q, u in RACE_QUANTITIES]
+    if cage:
+        items += list(CAGE_QUANTITIES)
     return tuple(n for n, _ in items), tuple(u for _, u in items)
 
 
@@ -296,11 +313,15 @@ def ball_sfd_partials(p, ws, state, kin, dstate, out, jac):
     the ball's plane; the massless ball's equilibrium eliminated by the implicit-function theorem), the
     ball set's rotation with the cage, the EHL dashpots, the axial stop and the damper's axial shear; the
     damper film by differences of its kernel. Left out (zero), as a W-method allows: how the EHL damping
-    coefficients, the cage speed and the friction torque vary with the states."""
+    coefficients, the cage speed and the friction torque vary with the states. Returns False, having
+    done nothing, for a bearing with ball–cage contacts (its caller differences the kernel)."""
+    if p[P_CAGE_K] > 0.0:
+        return False
     for r in range(jac.shape[0]):
         for c in range(jac.shape[1]):
             jac[r, c] = 0.0
     _ball_sfd(p, ws, state, kin, dstate, out, jac)
+    return True
 
 
 @njit(cache=True)
@@ -356,11 +377,31 @@ def _ball_sfd(p, ws, state, kin, dstate, out, jac):
         go_v = np.empty(3)
     con_i = np.empty(N_RQ)
     con_o = np.empty(N_RQ)
-    theta = state[S_CAGE]
+    cage = p[P_CAGE_K] > 0.0
+    r_m = 0.5 * dm
+    w_g = state[S_WCAGE] if cage else 0.0
+    f_cage = 0.0  # Σ pocket forces on the cage (+: ahead), drive power, creep loss, elastic energy, largest
+    p_drive = 0.0
+    p_creep = 0.0
+    e_pocket = 0.0
+    f_pocket = 0.0
+    n_pocket = 0
+    # ball j at ψ_j = θ + 2πj/Z: (cos ψ, sin ψ) by turning (cos θ, sin θ) ball by ball
+    cp_next = math.cos(state[S_CAGE])
+    sp_next = math.sin(state[S_CAGE])
+    c_pitch = math.cos(2.0 * math.pi / z)
+    s_pitch = math.sin(2.0 * math.pi / z)
     for j in range(z):
-        psi = theta + 2.0 * math.pi * j / z
-        cp = math.cos(psi)
-        sp = math.sin(psi)
+        cp = cp_next
+        sp = sp_next
+        cp_next = cp * c_pitch - sp * s_pitch
+        sp_next = sp * c_pitch + cp * s_pitch
+        if cage:  # the ball where it sits in its pocket
+            psi = state[S_CAGE] + 2.0 * math.pi * j / z + state[S_POCKET + j] / r_m
+            cp = math.cos(psi)
+            sp = math.sin(psi)
+        w_kin = w_g  # the ball's own orbital speed (a ball off the inner race goes with the cage)
+        u_roll = abs(w_g) * (r_m + 0.5 * d)
         a2 = p[P_A2] + ex * cp + ey * sp
         xb[0] = ws[2 * j]
         xb[1] = ws[2 * j + 1]
@@ -376,14 +417,17 @@ def _ball_sfd(p, ws, state, kin, dstate, out, jac):
             ao, bo, po_ = hertz_semi_axes(qo, p[P_KE_O], p[P_EB_O], p[P_R_O], p[P_EEFF])
             outer_control = qo * ao * p[P_EB_O] >= qi * ai * p[P_EB_I]
             wc, u_i, u_o, ws_i, ws_o = race_control_kinematics(wa, sa_i, ca_i, sa_o, ca_o, d, dm, outer_control)
+            w_kin = wc if w >= 0.0 else -wc
+            u_roll = u_o
             wc_sum += wc * qi
             q_sum += qi
             xi_i = p[P_XI_I] * (2.0 / d + ca_i / (0.5 * dm - 0.5 * d * ca_i))
             xi_o = p[P_XI_O] * (2.0 / d - ca_o / (0.5 * dm + 0.5 * d * ca_o))
             pw_i, hci = _race(p, 0, qi, ai, bi, pi_, u_i, ws_i, xi_i, con_i)
             pw_o, hco = _race(p, 1, qo, ao, bo, po_, u_o, ws_o, xi_o, con_o)
-            con_i[RQ_ANGLE] = math.atan2(sa_i, ca_i)
-            con_o[RQ_ANGLE] = math.atan2(sa_o, ca_o)
+            # contact angles: per ball, or where _fold keeps them (the most loaded ball so far)
+            con_i[RQ_ANGLE] = math.atan2(sa_i, ca_i) if per_ball or qi >= out[D_RACE_I + RQ_LOAD] else 0.0
+            con_o[RQ_ANGLE] = math.atan2(sa_o, ca_o) if per_ball or qo >= out[D_RACE_O + RQ_LOAD] else 0.0
             _fold(out, con_i, D_RACE_I)
             _fold(out, con_o, D_RACE_O)
             if per_ball:
@@ -414,6 +458,25 @@ def _ball_sfd(p, ws, state, kin, dstate, out, jac):
         cfx += cr * cp
         cfy += cr * sp
         cfa += qo_t * sa_o
+        if cage:
+            # the pocket's Hertz contact (seed 004 § 3.4), F > 0 when the ball runs ahead and drives the
+            # cage; the cage holds the ball back against its race traction, linear creep of mobility
+            # b = s_c u / (μ (Q_i + Q_o)): r_m (ω_kin − ω_ball) = b F
+            s_j = state[S_POCKET + j]
+            f_j, _ = _contact(abs(s_j) - p[P_CAGE_C], p[P_CAGE_K])
+            if s_j < 0.0:
+                f_j = -f_j
+            q_j = qi + qo
+            mob = CREEP_SRR * u_roll / (p[P_MU_T] * q_j) if q_j > 0.0 and p[P_MU_T] > 0.0 else 0.0
+            dstate[S_POCKET + j] = r_m * (w_kin - w_g) - mob * f_j
+            f_cage += f_j
+            p_drive += f_j * r_m * w_kin
+            p_creep += mob * f_j * f_j
+            if f_j != 0.0:
+                n_pocket += 1
+                pen_j = abs(s_j) - p[P_CAGE_C]
+                e_pocket += 0.4 * p[P_CAGE_K] * pen_j * pen_j * math.sqrt(pen_j)
+                f_pocket = max(f_pocket, abs(f_j))
 
     # damper film: the cartridge in the housing, neither spinning
     doff = int(p[P_DOFF])
@@ -437,6 +500,18 @@ def _ball_sfd(p, ws, state, kin, dstate, out, jac):
     dstate[S_VY] = (cfy + ff[fo.FY]) / m - p[P_G]
     wc = wc_sum / q_sum if q_sum > 0.0 else wc0
     dstate[S_CAGE] = wc if w >= 0.0 else -wc
+    if cage:  # the cage a body driven by its pockets: J ω̇ = r_m Σ F
+        dstate[S_CAGE] = w_g
+        dstate[S_WCAGE] = r_m * f_cage / p[P_CAGE_J]
+        wc = abs(w_g)
+        power += p_creep
+        o = int(p[P_CAGE_OUT])
+        out[o + C_FORCE] = f_pocket
+        out[o + C_PMAX] = hertz_semi_axes(f_pocket, p[P_CAGE_KE], p[P_CAGE_EB], p[P_CAGE_R], p[P_CAGE_E])[2]
+        out[o + C_COUNT] = n_pocket
+        out[o + C_DRIVE] = p_drive
+        out[o + C_LOSS] = p_creep
+        out[o + C_ENERGY] = e_pocket
 
     torque = power / wa if wa > 0.0 else 0.0
     out[OUT_FX] = fx
@@ -641,7 +716,11 @@ class BallSFDBearing(Bearing):
 
         super().__init__(spec.name, spec.node)
         self.spec = spec
-        self.diag_names, self.diag_units = diagnostics(spec.ball_count, spec.per_ball_outputs)
+        cage = spec.cage
+        self.diag_names, self.diag_units = diagnostics(spec.ball_count, spec.per_ball_outputs, cage is not None)
+        if cage is not None:
+            self.state_names = STATE_NAMES + ("cage.speed",) + tuple(f"ball{j}.pocket_offset" for j in range(spec.ball_count))
+            self.state_units = STATE_UNITS + ("rad/s",) + ("m",) * spec.ball_count
         d, dm, a0 = spec.ball_diameter, spec.pitch_diameter, spec.contact_angle
         e_ball = spec.elastic_modulus if spec.ball_modulus is None else spec.ball_modulus
         nu_ball = spec.poisson_ratio if spec.ball_poisson is None else spec.ball_poisson
@@ -686,6 +765,16 @@ class BallSFDBearing(Bearing):
         stiff = (2.0 / 3.0) * e_stop * math.sqrt(spec.stop_radius)
         head[[P_STOP_K, P_STOP_KE, P_STOP_EB, P_STOP_R, P_STOP_E]] = stiff, 1.0, 0.5 * math.pi, 0.5 * spec.stop_radius, e_stop
         head[P_PERBALL] = 1.0 if spec.per_ball_outputs else 0.0
+        if cage is not None:
+            # ball (D/2 both ways) in a radially oriented cylindrical pocket of radius D/2 + clearance
+            # (seed 004 § 3.1: the cage as a set of radial cylinders): relative radii (D/2 + c)D/(2c) and D/2
+            e_cage = effective_modulus(e_ball, nu_ball, cage.modulus, cage.poisson)
+            r_p = 0.5 * d + cage.pocket_clearance
+            k, e_bar, _, r, stiff = hertz_constants(1.0 / (2.0 / d - 1.0 / r_p), 0.5 * d, e_cage)
+            head[[P_CAGE_K, P_CAGE_KE, P_CAGE_EB, P_CAGE_R, P_CAGE_E]] = stiff, k, e_bar, r, e_cage
+            head[P_CAGE_C] = cage.pocket_clearance
+            head[P_CAGE_J] = cage.mass * (0.5 * dm) ** 2
+            head[P_CAGE_OUT] = N_FORCE + self.diag_names.index("cage.pocket_force")
         self.params = np.concatenate([head, prm_d])
         self._ws0 = np.concatenate([np.zeros(2 * spec.ball_count), ws_d])
         self.params[P_DA0] = self.preload_displacement()
@@ -706,7 +795,7 @@ class BallSFDBearing(Bearing):
         where the balls' axial force and its stop balance (``ball_axial.cartridge_position``)."""
         from turbobearing.bearings.ball_axial import cartridge_position
 
-        st = self.initial_state()
+        st = self.initial_state(speed)
         st[S_Z] = cartridge_position(self, z, speed)
         return st
 
@@ -744,8 +833,13 @@ class BallSFDBearing(Bearing):
         return self._ws0.copy()
 
     def initial_state(self, shaft_speed=0.0):
-        """Cartridge centred at rest, cage at angle 0."""
-        return np.zeros(len(STATE_NAMES))
+        """Cartridge centred at rest, cage at angle 0 (with ball–cage contacts: at the balls' nominal
+        speed, each ball centred in its pocket)."""
+        st = np.zeros(self.n_states)
+        if self.spec.cage is not None:
+            st[S_WCAGE] = 0.5 * shaft_speed * (1.0 - self.spec.ball_diameter * math.cos(self.spec.contact_angle)
+                                               / self.spec.pitch_diameter)
+        return st
 
     def start_state(self, load, speed, housing=(0.0, 0.0), z=0.0):
         """The steady operating point under ``load`` at ``speed`` with the journal at axial position ``z``

@@ -35,6 +35,5 @@ def bearing_partials(kind, p, ws, state, kin, dstate, out, jac):
     """The kernel call plus its partial derivatives in ``jac`` (``interface``: partials) for the kinds
     that provide them; returns False, having done nothing, for the others (callers difference the kernel)."""
     if kind == BALL_SFD:
-        ball_sfd_partials(p, ws, state, kin, dstate, out, jac)
-        return True
+        return ball_sfd_partials(p, ws, state, kin, dstate, out, jac)
     return False

@@ -257,6 +257,26 @@ class FloatingRingSpec:
 
 
 @dataclass(frozen=True)
+class CageSpec:
+    """The cage as a body with ball–pocket dry contacts (``[bearing.cage]``, seed 004 § 3.4): pockets with
+    ``pocket_clearance`` (circumferential play of a ball at the pitch circle), the cage's ``mass`` (a
+    ring at the pitch radius) and its material."""
+
+    pocket_clearance: float  # m
+    mass: float  # kg
+    modulus: float = 208e9  # Pa
+    poisson: float = 0.3
+
+    def check(self, where: str, ball_count: int, ball_diameter: float, pitch_diameter: float) -> None:
+        web = math.pi * pitch_diameter / ball_count - ball_diameter  # ball-to-ball gap on the pitch circle
+        check_range(f"{where} cage.pocket_clearance", self.pocket_clearance, 0.0, 0.5 * web, lo_inclusive=False,
+                    hi_inclusive=False, scale=1e-6, unit=" µm (the pockets must leave a web between the balls)")
+        check_range(f"{where} cage.mass", self.mass, 0.0, lo_inclusive=False, scale=1e-3, unit=" g")
+        check_range(f"{where} cage.E", self.modulus, 0.0, lo_inclusive=False, scale=1e9, unit=" GPa")
+        check_range(f"{where} cage.nu", self.poisson, 0.0, 0.5, hi_inclusive=False)
+
+
+@dataclass(frozen=True)
 class EHLSpec:
     """Lubrication and surface data of the ball–raceway contacts (``[bearing.ehl]``).
 
@@ -326,6 +346,7 @@ class BallSFDSpec:
     stop_radius: float = 0.02  # m, crowning radius of the cartridge's axial stop (Hertz dry contact)
     stop_modulus: float = 208e9  # Pa
     stop_poisson: float = 0.3
+    cage: CageSpec | None = None  # None: no ball–cage contacts (the cage turns with the balls' mean speed)
     kind: str = "ball_sfd"
 
     @property
@@ -367,3 +388,5 @@ class BallSFDSpec:
         check_range(f"{where} supply_pressure", self.supply_pressure, 0.0, 1e8, scale=1e6, unit=" MPa")
         self.damper.check(f"{where} damper")
         self.ehl.check(where)
+        if self.cage is not None:
+            self.cage.check(where, self.ball_count, self.ball_diameter, self.pitch_diameter)

@@ -18,6 +18,7 @@ from turbobearing.bearings.specs import (
     CAVITATION_MODELS,
     FILM_MODELS,
     AxialGroove,
+    CageSpec,
     EHLSpec,
     FeedHoles,
     FilmSpec,
@@ -428,6 +429,12 @@ def _ball_sfd(t: Table, name: str, node: int) -> BallSFDSpec:
                 stop_modulus=cartridge.positive("axial_contact_E_GPa", 208.0) * GPA,
                 stop_poisson=cartridge.number("axial_contact_nu", 0.3, lo=0.0, hi=0.5, hi_inclusive=False))
     cartridge.finish()
+    c = t.table("cage", required=False)
+    if c is not None:
+        spec.update(cage=CageSpec(pocket_clearance=c.positive("pocket_clearance_um") * UM, mass=c.positive("mass_g") * 1e-3,
+                                  modulus=c.positive("E_GPa", 208.0) * GPA,
+                                  poisson=c.number("nu", 0.3, lo=0.0, hi=0.5, hi_inclusive=False)))
+        c.finish()
     e = t.table("ehl", required=False)
     ehl = EHLSpec()
     if e is not None:
