@@ -33,7 +33,7 @@ and the cage angle. Per evaluation:
   (through the anti-rotation pin). No ball spin dynamics: no gyroscopic moment;
 * with ``[bearing.cage]`` the cage is a body with its own speed and each ball a place in its pocket: Hertz
   pocket contacts (seed 004 § 3.4) drive the cage and hold the ball back against its race traction
-  (linear creep), docs/ball-bearing.md.
+  (creep up to the traction limit), docs/ball-bearing.md.
 """
 
 from __future__ import annotations
@@ -103,8 +103,8 @@ D_BALLS = N_FORCE + N_SUMMARY  # per ball j: inner quantities at D_BALLS + 2 N_R
 CAGE_QUANTITIES = (("cage.pocket_force", "N"), ("cage.pocket_pressure", "Pa"), ("cage.pocket_contacts", "-"),
                    ("cage.drive_power", "W"), ("cage.power_loss", "W"), ("cage.pocket_energy", "J"))
 (C_FORCE, C_PMAX, C_COUNT, C_DRIVE, C_LOSS, C_ENERGY) = range(len(CAGE_QUANTITIES))
-# the slide-to-roll ratio at which a ball's race traction reaches μ(Q_i + Q_o) (linear creep below: the
-# EHL traction curve's initial slope, ~1 % slip)
+# the slide-to-roll ratio s_c of a ball's race traction T = μ (Q_i + Q_o) tanh(SRR / s_c): the EHL traction
+# curve's initial slope, its plateau reached at a few per cent slip
 CREEP_SRR = 0.01
 
 NEWTON_MAX = 60
@@ -128,6 +128,21 @@ def _contact(delta, k):
         return 0.0, 0.0
     s = math.sqrt(delta)
     return k * delta * s, 1.5 * k * s
+
+
+@njit(cache=True)
+def _creep(force, t_max, v0):
+    """Slip speed of a ball whose race traction T = T_max tanh(v / v0) balances ``force``: v0 atanh(F/T_max),
+    continued linearly (with its slope there) beyond 0.99 T_max, where the ball slides grossly; 0 for a
+    ball without traction or speed."""
+    if t_max <= 0.0 or v0 <= 0.0:
+        return 0.0
+    f = abs(force) / t_max
+    if f <= 0.99:
+        v = v0 * math.atanh(f)
+    else:
+        v = v0 * (math.atanh(0.99) + (f - 0.99) / (1.0 - 0.99 * 0.99))
+    return v if force >= 0.0 else -v
 
 
 @njit(cache=True)
@@ -460,18 +475,17 @@ def _ball_sfd(p, ws, state, kin, dstate, out, jac):
         cfa += qo_t * sa_o
         if cage:
             # the pocket's Hertz contact (seed 004 § 3.4), F > 0 when the ball runs ahead and drives the
-            # cage; the cage holds the ball back against its race traction, linear creep of mobility
-            # b = s_c u / (μ (Q_i + Q_o)): r_m (ω_kin − ω_ball) = b F
+            # cage; the cage holds the ball back against its race traction T = μ (Q_i + Q_o) tanh(v / v0),
+            # v0 = s_c u: the ball slips at v = r_m (ω_kin − ω_ball) = v0 atanh(F / T_max)
             s_j = state[S_POCKET + j]
             f_j, _ = _contact(abs(s_j) - p[P_CAGE_C], p[P_CAGE_K])
             if s_j < 0.0:
                 f_j = -f_j
-            q_j = qi + qo
-            mob = CREEP_SRR * u_roll / (p[P_MU_T] * q_j) if q_j > 0.0 and p[P_MU_T] > 0.0 else 0.0
-            dstate[S_POCKET + j] = r_m * (w_kin - w_g) - mob * f_j
+            v_j = _creep(f_j, p[P_MU_T] * (qi + qo), CREEP_SRR * u_roll)
+            dstate[S_POCKET + j] = r_m * (w_kin - w_g) - v_j
             f_cage += f_j
             p_drive += f_j * r_m * w_kin
-            p_creep += mob * f_j * f_j
+            p_creep += f_j * v_j
             if f_j != 0.0:
                 n_pocket += 1
                 pen_j = abs(s_j) - p[P_CAGE_C]
