@@ -245,7 +245,7 @@ def test_cage_pocket_contact_is_hertz_and_acts_on_ball_and_cage_alike(tc_ball, e
 def test_cage_contacts_conserve_energy(tc_ball):
     """Integrating one caged bearing (journal held 8 µm off centre at 30 krpm: the balls' speeds differ
     around the load zone and they run into their pockets): the power the balls put into the pockets goes
-    into the cage's kinetic energy, the pockets' elastic energy and the creep loss, to 1e-3."""
+    into the cage's kinetic energy, the pockets' elastic energy and the creep loss, to 1e-6."""
     from scipy.integrate import solve_ivp
 
     spec = tc_ball.bearings[0]
@@ -263,13 +263,13 @@ def test_cage_contacts_conserve_energy(tc_ball):
         ds, out = b.evaluate(y[:-2], kin, ws)
         return np.concatenate([ds, [out[o], out[o + 1]]])  # drive power, creep loss
 
-    sol = solve_ivp(rhs, (0.0, 3e-3), np.concatenate([st0, [0.0, 0.0]]), method="Radau", rtol=1e-9, atol=1e-13)
+    sol = solve_ivp(rhs, (0.0, 1.5e-3), np.concatenate([st0, [0.0, 0.0]]), method="Radau", rtol=1e-9, atol=1e-13)
     assert sol.success
     y0, y1 = sol.y[:, 0], sol.y[:, -1]
     energy = [b.outputs(y[:-2], kin)["cage.pocket_energy"] + 0.5 * j_cage * y[B.S_WCAGE] ** 2 for y in (y0, y1)]
     drive, loss = y1[-2], y1[-1]
     assert drive > 0.0 and loss > 0.0 and max(b.outputs(y[:-2], kin)["cage.pocket_contacts"] for y in sol.y.T) >= 1
-    assert energy[1] - energy[0] + loss == pytest.approx(drive, rel=1e-3)
+    assert energy[1] - energy[0] + loss == pytest.approx(drive, rel=1e-6)  # 1e-11 measured
 
 
 def _tc_ball_with(old, new):
