@@ -14,6 +14,11 @@ from pathlib import Path
 
 import pytest
 
+try:
+    import fcntl
+except ImportError:  # Windows: no lock, at worst two workers build the same FMUs
+    fcntl = None
+
 REPO = Path(__file__).resolve().parents[1]
 
 
@@ -23,8 +28,14 @@ def _built_fmus(model="tc-ffrb") -> Path:
 
     suffix = "" if model == "tc-ffrb" else f"-{model}"
     dest = Path(tempfile.gettempdir()) / f"turbobearing-test-fmus-{build.code_tag()}{suffix}"
-    if not all((dest / f"{n}.fmu").is_file() for n in build.fmus_for(load_model(model))):
-        build.build_all(dest, model=model, check=False)
+    names = build.fmus_for(load_model(model))
+    # pytest-xdist workers share the folder: the first builds while the others wait on the lock, then find
+    # the FMUs there (a build writes each FMU atomically, so an unlocked race would only build twice).
+    with open(f"{dest}.lock", "w") as lock:
+        if fcntl is not None:
+            fcntl.flock(lock, fcntl.LOCK_EX)
+        if not all((dest / f"{n}.fmu").is_file() for n in names):
+            build.build_all(dest, model=model, check=False)
     return dest
 
 
@@ -171,3 +182,31 @@ def console_script() -> Path:
             pytest.skip("turbobearing is not installed (pip install .)")
         exe = Path(found)
     return exe
+
+
+def _exact_hertz(load, rx, ry, e_eff):
+    """Hertz's solution with the complete elliptic integrals: eccentricity e from
+    Ry/Rx = (E(e)/(1 − e²) − K(e)) / (K(e) − E(e)) (Ry ≥ Rx), then the same closed forms with E(e), K(e)."""
+    from scipy.optimize import brentq
+    from scipy.special import ellipe, ellipk
+
+    ratio = ry / rx
+
+    def f(m):  # m = e²
+        return (ellipe(m) / (1.0 - m) - ellipk(m)) / (ellipk(m) - ellipe(m)) - ratio
+
+    m = brentq(f, 1e-12, 1.0 - 1e-15, xtol=1e-15)
+    k = 1.0 / math.sqrt(1.0 - m)
+    big_e, big_k = ellipe(m), ellipk(m)
+    r = 1.0 / (1.0 / rx + 1.0 / ry)
+    a = (6.0 * k * k * big_e * load * r / (math.pi * e_eff)) ** (1 / 3)
+    b = (6.0 * big_e * load * r / (math.pi * k * e_eff)) ** (1 / 3)
+    delta = big_k * (9.0 / (2.0 * big_e * r) * (load / (math.pi * k * e_eff)) ** 2) ** (1 / 3)
+    return k, a, b, delta, 3.0 * load / (2.0 * math.pi * a * b)
+
+
+@pytest.fixture(scope="session")
+def exact_hertz():
+    """Hertz's point contact with the complete elliptic integrals (the reference for the Hamrock–Brewe
+    fits): ``exact_hertz(load, rx, ry, e_eff)`` → (k, a, b, δ, p_max), E' Hamrock's effective modulus."""
+    return _exact_hertz
