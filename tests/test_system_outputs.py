@@ -142,3 +142,20 @@ def test_runup_from_rest_or_crawl(rpm):
             load = 14.764 if q == "force" else 14.821  # half the rotor's weight (+ the ring's)
             assert f[0] == pytest.approx(load, rel=1e-4), (b, q, f[0])  # the start is balanced
             assert np.median(f) == pytest.approx(load, rel=0.003) and f.max() < 1.01 * load, (b, q, np.median(f), f.max())
+
+
+def test_rest_start_journal_forces_match_radau_at_the_default_rtol():
+    """From rest the steps grow to milliseconds while the journals' velocities stay slaved to their squeeze
+    films (c ~ 4.6e7 N s/m at ε 0.97 on a 5 g journal): a velocity error of 5e-8 m/s is 2 N of recorded
+    journal force. The filtered embedded estimate does not see it; the step end's defect, with velocity
+    tolerances in the force units they drive (``integrators.force_tolerances``), does. Before: 3.4–27.7 N
+    recorded against Radau's 14.764–14.776 N over these 50 ms at rtol 1e-4 (83 steps)."""
+    s = AssembledSystem(load_model("jeffcott-heavy"), profile=SpeedProfile.runup(0.0, 6000 * RPM, 0.5))
+    got = simulate(s, 0.05, sample_rate=20000.0)
+    ref = simulate(s, 0.05, sample_rate=20000.0, integrator="radau", rtol=1e-7)
+    assert got.stats["complete"] and got.stats["steps"] < 200, got.stats
+    m = min(got.time.size, ref.time.size)  # the last sample time may round either way
+    assert m >= 1000 and np.allclose(got.time[:m], ref.time[:m])
+    for b in ("left", "right"):
+        f, fr = (np.hypot(r[f"bearings/{b}/force.x"], r[f"bearings/{b}/force.y"])[:m] for r in (got, ref))
+        assert np.abs(f / fr - 1.0).max() < 0.01, (b, f.min(), f.max(), fr.min(), fr.max())

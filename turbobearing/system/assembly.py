@@ -42,7 +42,8 @@ class AssembledSystem:
     ``film`` overrides every film model ('short', 'database', 'reynolds'); ``n_modes`` is the number of
     fixed-interface modes kept by the Craig–Bampton reduction (None: no reduction). ``external_bearings``
     replaces every bearing by an ``InputForceBearing`` whose linearised force a host writes each
-    communication step (the rotor of a co-simulation).
+    communication step (the rotor of a co-simulation; its rosw keeps the embedded error estimate alone, see
+    ``pack_system``).
     """
 
     def __init__(self, model: SystemModel, profile: SpeedProfile | None = None, film: str | None = None,
@@ -67,6 +68,7 @@ class AssembledSystem:
             self.rotor = full
         if (axial or balls) and not full.layout.has("z"):  # the ball bearings act on it too
             self.rotor = RigidAxialRotor(self.rotor)
+        self.external = external_bearings
         if external_bearings:
             self.bearings = [InputForceBearing(s.name, s.node) for s in model.bearings]
         else:
@@ -97,7 +99,7 @@ class AssembledSystem:
     def _pack(self):
         rows = [self.rotor._displacement_rows(p.node, p.offset) for p in self.model.outputs]
         self.S, self.soff, self.ooff = pack_system(self.rotor, self.bearings, rows, self.profile, self.polar_inertia,
-                                                   self.model.gravity)
+                                                   self.model.gravity, rates=not self.external)
         self.ext = self.S[R_.S_EXT]
         self.bout_size = int(self.ooff[-1])
 
@@ -217,9 +219,12 @@ class AssembledSystem:
         return rtol * self.state_scales()
 
 
-def pack_system(rotor, bearings, output_rows, profile, polar_inertia, gravity):
+def pack_system(rotor, bearings, output_rows, profile, polar_inertia, gravity, rates=False):
     """The tuple S of ``system.rhs`` with its state and output offsets; ``rotor=None`` packs a bearing
-    on its own (no rotor DOF: journal motion prescribed through ``ext``)."""
+    on its own (no rotor DOF: journal motion prescribed through ``ext``). ``rates``: name the states that
+    are rates of others (``vq``, ``rate_pairs``), so that rosw checks where those velocities end a step
+    and weighs them in the force units they drive; without it (the co-simulation's decomposed components:
+    bearing, interface and rotor steps, not yet verified with it) every entry is −1 and rosw's error norm is the embedded estimate alone."""
     if rotor is None:
         n = 0
         Minv = np.zeros((0, 0))
@@ -264,9 +269,27 @@ def pack_system(rotor, bearings, output_rows, profile, polar_inertia, gravity):
     P_all = np.concatenate([b.params for b in bearings]) if nb else np.zeros(0)
     WS_all = np.concatenate(ws) if ws else np.zeros(0)
     ext = np.zeros((nb, R_.N_EXT))  # housings at rest unless a host moves them (FMUs, engine block)
+    vq = rate_pairs(n, bearings) if rates else np.full(int(soff[-1]), -1, dtype=np.int64)
     S = (np.ascontiguousarray(A), np.ascontiguousarray(Minv), np.ascontiguousarray(V), bdof, bkind,
-         P_all, poff, WS_all, wsoff, soff, ooff, np.ascontiguousarray(Rm), scal, ext)
+         P_all, poff, WS_all, wsoff, soff, ooff, np.ascontiguousarray(Rm), scal, ext, vq)
     return S, soff, ooff
+
+
+def rate_pairs(n, bearings) -> np.ndarray:
+    """``vq`` of ``system.rhs``: for each state that is the rate of a coordinate, that coordinate's index
+    (rotor velocities q̇_i of q_i; bearing states named 'body.vK' of 'body.K', e.g. ring.vx of ring.x),
+    else −1."""
+    vq = np.full(2 * n + 2 + sum(b.n_states for b in bearings), -1, dtype=np.int64)
+    vq[n:2 * n] = np.arange(n)
+    off = 2 * n + 2
+    for b in bearings:
+        names = list(b.state_names)
+        for i, name in enumerate(names):
+            body, _, var = name.rpartition(".")
+            if var.startswith("v") and f"{body}.{var[1:]}" in names:
+                vq[off + i] = off + names.index(f"{body}.{var[1:]}")
+        off += b.n_states
+    return vq
 
 
 _BDOF = {"x": R_.BDOF_X, "y": R_.BDOF_Y, "rx": R_.BDOF_RX, "ry": R_.BDOF_RY, "z": R_.BDOF_Z}

@@ -42,7 +42,7 @@ from numba import njit
 
 from turbobearing.system.jacobian import jacobian, time_derivative
 from turbobearing.system.linalg import w_factor, w_solve
-from turbobearing.system.rhs import S_SCAL, SC_N, rhs, sample
+from turbobearing.system.rhs import S_SCAL, S_VQ, SC_N, rhs, sample
 
 STAT_STEPS, STAT_REJECTED, STAT_NFEV, STAT_NJAC, STAT_NLU, STAT_HMIN, STAT_HMAX, STAT_HSUM, STAT_BUDGET = range(9)
 N_STAT = 9
@@ -323,6 +323,7 @@ def _ros34pw2_dense():
 
 
 _RD = _ros34pw2_dense()
+_RDP = np.array([sum((k + 1) * _RD[k, j] for k in range(3)) for j in range(4)])  # h p'(1) = Σ_j _RDP[j] u_j
 
 
 @njit(cache=True)
@@ -347,7 +348,8 @@ def _record_dense(t0, y0, u, h, S, rec_dt, t_rec, rec_t, rec, n_rec, bout, tmp_y
 def _rosw_stages(t, y, h, S, f0, ft, jac, lu, piv, nq, u, ys, fs, y1, err, wrk, bout, stats):
     """One ROS34PW2 step from (t, y) with f0 = f(t, y), ft ≈ ∂f/∂t and W factored for this h: y1 and the error
     estimate err, filtered through (I − hγJ)⁻¹ (as Radau5 does: the stiff, slaved components – ring
-    velocities – would otherwise dominate it although their error is damped away)."""
+    velocities – would otherwise dominate it although their error is damped away; ``_defect`` checks where
+    those components end)."""
     n = y.size
     d = 1.0 / (h * _RG)
     for s in range(4):
@@ -380,6 +382,44 @@ def _rosw_stages(t, y, h, S, f0, ft, jac, lu, piv, nq, u, ys, fs, y1, err, wrk, 
     for i in range(n):
         err[i] /= h * _RG
 
+@njit(cache=True)
+def _defect(t, y1, h, S, u, jac, lu, piv, nq, f1, d, wrk, bout, stats):
+    """f1 = f(t + h, y1) and the step end's defect d = (I − hγJ)⁻¹ h (f1 − p'(1)), p the dense output.
+
+    Why: the embedded estimate, filtered through (I − hγJ)⁻¹, cannot see where a stiff slaved component
+    (a light journal's or ring's velocity held by its squeeze film, −c/m ~ 10⁸–10¹⁰ 1/s) ends: off its slow
+    manifold by δv it is damped away within nanoseconds, but the squeeze force c·δv it carries is what the
+    step end and the recorded outputs hold (a 5 g journal at ε 0.97: c ~ 4.6·10⁷ N s/m, 2 N for
+    δv = 5·10⁻⁸ m/s). There f1 − p'(1) ≈ −(c/m) δv and d ≈ δv/γ; on smooth components d is h times the
+    dense output's derivative error, O(h³) like the embedded estimate."""
+    n = y1.size
+    rhs(t + h, y1, S, f1, bout)
+    stats[STAT_NFEV] += 1
+    for i in range(n):
+        d[i] = h * f1[i] - (_RDP[0] * u[0, i] + _RDP[1] * u[1, i] + _RDP[2] * u[2, i] + _RDP[3] * u[3, i])
+    dd = 1.0 / (h * _RG)
+    w_solve(jac, dd, nq, lu, piv, d, wrk)
+    for i in range(n):
+        d[i] *= dd
+
+
+@njit(cache=True)
+def force_tolerances(jac, atol, vq, tol):
+    """The absolute tolerances of the error norm: atol, but a velocity v_i (vq[i] = q ≥ 0) whose damping
+    force would exceed its coordinate's stiffness force is held to the velocity error whose damping force
+    equals the stiffness force of its coordinate's tolerance: tol_i = min(atol_i, atol_q k/c), k = |∂v̇_i/∂q|,
+    c = |∂v̇_i/∂v_i| (per unit mass, from the Jacobian). That is the velocity of the coordinate creeping at
+    its own slow rate k/c; it tightens only velocities damped beyond k/c = atol_i/atol_q (2 kHz by the state
+    scales), i.e. those slaved by squeeze films, where force errors c·δv are what is recorded."""
+    for i in range(atol.size):
+        tol[i] = atol[i]
+        q = vq[i]
+        if q >= 0:
+            k = abs(jac[i, q])
+            c = abs(jac[i, i])
+            if k > 0.0 and c > 0.0:
+                tol[i] = min(atol[i], atol[q] * k / c)
+
 
 W_AGE, W_H_LU = 0, 1
 
@@ -411,8 +451,17 @@ def rosw_work(y, t, t_end, h, S, atol, rtol, hmax, rec_dt, t_rec, rec_t, rec, bo
     y1 = np.empty(n)
     f1 = np.empty(n)
     err = np.empty(n)
+    d = np.empty(n)
+    tol = np.empty(n)
     tmp_y = np.empty(n)
     tmp_f = np.empty(n)
+    vq = S[S_VQ]
+    force_tolerances(jac, atol, vq, tol)  # from a kept Jacobian (a fresh one is all zero: tol = atol)
+    slaved = False  # the step end's defect is checked where S names rates (pack_system(..., rates=True))
+    for i in range(n):
+        if vq[i] >= 0:
+            slaved = True
+            break
     n_rec = 0
     rhs(t, y, S, f0, bout)
     # ∂f/∂t afresh at every call: a component's prescribed inputs change between calls
@@ -445,6 +494,7 @@ def rosw_work(y, t, t_end, h, S, atol, rtol, hmax, rec_dt, t_rec, rec_t, rec, bo
         if jac_age >= JAC_AGE:
             jacobian(t, y, f0, S, atol, rtol, bout, jac)
             time_derivative(t, y, f0, S, bout, ft)
+            force_tolerances(jac, atol, vq, tol)
             stats[STAT_NFEV] += 3
             stats[STAT_NJAC] += 1
             jac_age = 0
@@ -456,16 +506,26 @@ def rosw_work(y, t, t_end, h, S, atol, rtol, hmax, rec_dt, t_rec, rec_t, rec, bo
             stats[STAT_NLU] += 1
             h_lu = h
         _rosw_stages(t, y, h, S, f0, ft, jac, lu, piv, nq, u, ys, fs, y1, err, wrk, bout, stats)
-        en = _err_norm(err, y, y1, atol, rtol) if _finite(y1) else np.inf
+        en = np.inf
+        en_d = 0.0
+        if _finite(y1):
+            en = _err_norm(err, y, y1, tol, rtol)
+            if slaved:
+                _defect(t, y1, h, S, u, jac, lu, piv, nq, f1, d, wrk, bout, stats)
+                en_d = _err_norm(d, y, y1, tol, rtol)
+                en = max(en, en_d)
         if en <= 1.0:
-            rhs(t + h, y1, S, f1, bout)
-            stats[STAT_NFEV] += 1
+            if not slaved:
+                rhs(t + h, y1, S, f1, bout)
+                stats[STAT_NFEV] += 1
             n_rec = _record_dense(t, y, u, h, S, rec_dt, t_rec, rec_t, rec, n_rec, bout, tmp_y, tmp_f)
             _step_stats(stats, h)
             t += h
             y[:] = y1
             f0[:] = f1
             jac_age += 1
+            if en_d == en and en_d > 0.1:
+                jac_age = JAC_AGE  # the slaved components limit the step: their end follows the Jacobian's age
             accepted = True
             fac = 2.0 if en == 0.0 else min(2.0, 0.9 * en ** (-1.0 / 3.0))
             if just_rejected:

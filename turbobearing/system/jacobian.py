@@ -42,7 +42,7 @@ def _fd_step(y, j, atol, rtol):
 @njit(cache=True)
 def jacobian(t, y, f0, S, atol, rtol, bout, jac):
     """Fill jac (N×N) with ∂f/∂y at (t, y); f0 = f(t, y). Returns the number of kernel calls made."""
-    A, Minv, V, bdof, bkind, P, poff, WS, wsoff, soff, ooff, R, scal, ext = S
+    A, Minv, V, bdof, bkind, P, poff, WS, wsoff, soff, ooff, R, scal, ext, vq = S
     n = int(scal[SC_N])
     nb = int(scal[SC_NB])
     N = y.size

@@ -5,7 +5,7 @@ rotor model: M q̈ + (C + Ω G) q̇ + (K + Ω² K_spin + Ω̇ G) q = f_unb(φ, �
 
 Everything the right-hand side needs travels in one tuple ``S`` built by ``assembly.AssembledSystem``:
 
-    S = (A, Minv, V, bdof, bkind, P, poff, WS, wsoff, soff, ooff, R, scal, ext)
+    S = (A, Minv, V, bdof, bkind, P, poff, WS, wsoff, soff, ooff, R, scal, ext, vq)
 
 ``A``      (4, n, n)  M⁻¹K, M⁻¹C, M⁻¹G, M⁻¹K_spin
 ``Minv``   (n, n)     M⁻¹ (bearing forces enter through its columns)
@@ -23,6 +23,9 @@ Everything the right-hand side needs travels in one tuple ``S`` built by ``assem
                       when the system has no rotor, n = 0: a bearing on its own, as in a bearing FMU),
                       housing x, y, vx, vy (always; zero for a rigid housing), t0, then the axial
                       journal z, vz (n = 0) and housing z, vz
+``vq``     (N,)       for each state that is the rate of another (a rotor velocity, a ring's or cartridge's
+                      velocity), the index of that coordinate; −1 otherwise (the integrator's error norm
+                      weighs such velocities in the force units they drive, ``system.integrators``)
 """
 
 from __future__ import annotations
@@ -37,7 +40,7 @@ from turbobearing.bearings.interface import (
 )
 
 # positions in S of the entries hosts write to (bearing FMUs, the rotor FMU)
-S_P, S_WS, S_SCAL, S_EXT = 5, 7, 12, 13
+S_P, S_WS, S_SCAL, S_EXT, S_VQ = 5, 7, 12, 13, 14
 
 BDOF_X, BDOF_Y, BDOF_RX, BDOF_RY, BDOF_Z, N_BDOF = range(6)
 (EXT_JX, EXT_JY, EXT_JVX, EXT_JVY, EXT_HX, EXT_HY, EXT_HVX, EXT_HVY, EXT_T0,
@@ -96,7 +99,7 @@ def bearing_kinematics(b, t, y, om, n, bdof, ext, kin):
 
 @njit(cache=True)
 def rhs(t, y, S, dy, bout):
-    A, Minv, V, bdof, bkind, P, poff, WS, wsoff, soff, ooff, R, scal, ext = S
+    A, Minv, V, bdof, bkind, P, poff, WS, wsoff, soff, ooff, R, scal, ext, vq = S
     n = int(scal[SC_N])
     nb = int(scal[SC_NB])
     phi_set, w_set, a_set = set_point(scal, t)
@@ -173,7 +176,7 @@ def rhs(t, y, S, dy, bout):
 def sample(t, y, S, dy, bout, row):
     """Fill one results row: set speed, speed, angle; (x, y, vx, vy) of each output point; per bearing
     the journal (x, y, vx, vy) and all kernel outputs. Evaluates the right-hand side once."""
-    A, Minv, V, bdof, bkind, P, poff, WS, wsoff, soff, ooff, R, scal, ext = S
+    A, Minv, V, bdof, bkind, P, poff, WS, wsoff, soff, ooff, R, scal, ext, vq = S
     n = int(scal[SC_N])
     nb = int(scal[SC_NB])
     npt = int(scal[SC_NP])
