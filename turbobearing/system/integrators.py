@@ -8,7 +8,9 @@ as the reference integrator (``simulate(..., integrator="radau")``) and the test
   order-2 embedded solution. W-methods keep their order with an approximate Jacobian, so the Jacobian
   (``system.jacobian``: exact rotor block, bearing kernels differenced) is reused over many steps and
   refreshed after a rejection or every ``JAC_AGE`` steps; the LU factors (``system.linalg``, with the
-  q̇ = v rows eliminated) are renewed when h changes. The films' squeeze
+  q̇ = v rows eliminated) are renewed when h changes. Its error norm is the larger of the embedded
+  estimate's and the step end's defect on the stiff slaved components (``_defect``, ``force_tolerances``),
+  which the filtered estimate cannot see; a step limited by the defect renews the Jacobian. The films' squeeze
   damping on the light floating rings makes the system stiff (eigenvalues −10⁶…−10⁷ 1/s against
   ~10⁴ rad/s of the motion of interest), which is why this is the default.
 * ``dopri5`` – Dormand–Prince 5(4), explicit adaptive: cheap per step, for non-stiff systems (rotors in
@@ -53,6 +55,12 @@ H_MIN = 1e-14
 # tc-ffrb run-up (database films) ages 25 / 3 / 1 gave 200 k / 174 k / 151 k steps with 27 % / 18 % / 1 %
 # rejected; a Jacobian costs about two steps, so 3 is the cheapest.
 JAC_AGE = 3
+# The step end's defect counts on components the step relaxes more than this many times (hγ|J_ii|, see
+# ``_defect``): jeffcott-heavy from rest (hγ|J_ii| ~ 10⁶–10⁷ on journals and rings) takes 113 steps for
+# 50 ms with every journal force within 0.07 % of Radau at 1e-4, at thresholds 0 to 1000 alike, while the
+# whirling tc-ffrb at 55 krpm (rings 10–15) took 324 steps for 10 ms without the defect, 326 with this
+# threshold, 427 with 10 and 493 with 0 (measured in a Python copy of the loop).
+SLAVED = 100.0
 
 
 def new_stats():
@@ -384,14 +392,15 @@ def _rosw_stages(t, y, h, S, f0, ft, jac, lu, piv, nq, u, ys, fs, y1, err, wrk, 
 
 @njit(cache=True)
 def _defect(t, y1, h, S, u, jac, lu, piv, nq, f1, d, wrk, bout, stats):
-    """f1 = f(t + h, y1) and the step end's defect d = (I − hγJ)⁻¹ h (f1 − p'(1)), p the dense output.
+    """f1 = f(t + h, y1) and the step end's defect d = (I − hγJ)⁻¹ h (f1 − p'(1)), p the dense output, on the
+    components the step relaxes more than SLAVED-fold (hγ|J_ii| > SLAVED; zero elsewhere).
 
     Why: the embedded estimate, filtered through (I − hγJ)⁻¹, cannot see where a stiff slaved component
     (a light journal's or ring's velocity held by its squeeze film, −c/m ~ 10⁸–10¹⁰ 1/s) ends: off its slow
     manifold by δv it is damped away within nanoseconds, but the squeeze force c·δv it carries is what the
     step end and the recorded outputs hold (a 5 g journal at ε 0.97: c ~ 4.6·10⁷ N s/m, 2 N for
-    δv = 5·10⁻⁸ m/s). There f1 − p'(1) ≈ −(c/m) δv and d ≈ δv/γ; on smooth components d is h times the
-    dense output's derivative error, O(h³) like the embedded estimate."""
+    δv = 5·10⁻⁸ m/s). There f1 − p'(1) ≈ −(c/m) δv and d ≈ δv/γ. Below SLAVED the filter reduces a
+    component's estimate by less than that factor and the embedded estimate still sees it."""
     n = y1.size
     rhs(t + h, y1, S, f1, bout)
     stats[STAT_NFEV] += 1
@@ -400,17 +409,19 @@ def _defect(t, y1, h, S, u, jac, lu, piv, nq, f1, d, wrk, bout, stats):
     dd = 1.0 / (h * _RG)
     w_solve(jac, dd, nq, lu, piv, d, wrk)
     for i in range(n):
-        d[i] *= dd
+        d[i] = d[i] * dd if abs(jac[i, i]) > SLAVED * dd else 0.0
 
 
 @njit(cache=True)
 def force_tolerances(jac, atol, vq, tol):
-    """The absolute tolerances of the error norm: atol, but a velocity v_i (vq[i] = q ≥ 0) whose damping
-    force would exceed its coordinate's stiffness force is held to the velocity error whose damping force
-    equals the stiffness force of its coordinate's tolerance: tol_i = min(atol_i, atol_q k/c), k = |∂v̇_i/∂q|,
-    c = |∂v̇_i/∂v_i| (per unit mass, from the Jacobian). That is the velocity of the coordinate creeping at
-    its own slow rate k/c; it tightens only velocities damped beyond k/c = atol_i/atol_q (2 kHz by the state
-    scales), i.e. those slaved by squeeze films, where force errors c·δv are what is recorded."""
+    """The absolute tolerances of the step end's defect (``_defect``): atol, but a velocity v_i (vq[i] = q ≥ 0)
+    whose damping force would exceed its coordinate's stiffness force is held to the velocity error whose
+    damping force equals the stiffness force of its coordinate's tolerance: tol_i = min(atol_i, atol_q k/c),
+    k = |∂v̇_i/∂q|, c = |∂v̇_i/∂v_i| (per unit mass, from the Jacobian). That is the velocity of the coordinate
+    creeping at its own slow rate k/c; it tightens only velocities damped beyond k/c = atol_i/atol_q (2 kHz
+    by the state scales), i.e. those slaved by squeeze films, where force errors c·δv are what is recorded.
+    (On the embedded estimate too it cost the whirling tc-ffrb 12 % more steps without changing the slaved
+    velocities' control, which the filter leaves to the defect.)"""
     for i in range(atol.size):
         tol[i] = atol[i]
         q = vq[i]
@@ -509,7 +520,7 @@ def rosw_work(y, t, t_end, h, S, atol, rtol, hmax, rec_dt, t_rec, rec_t, rec, bo
         en = np.inf
         en_d = 0.0
         if _finite(y1):
-            en = _err_norm(err, y, y1, tol, rtol)
+            en = _err_norm(err, y, y1, atol, rtol)
             if slaved:
                 _defect(t, y1, h, S, u, jac, lu, piv, nq, f1, d, wrk, bout, stats)
                 en_d = _err_norm(d, y, y1, tol, rtol)
