@@ -60,13 +60,16 @@ def runup_system(model_name, duration):
 def window_metrics(r):
     """Per 50 ms window: nose p2p (m), mean ring speed of the first floating ring (rad/s, NaN if none),
     strongest sub-synchronous frequency of the nose (Hz, NaN where none)."""
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    from bench_cosim import window_index, window_p2p  # the windows of the co-simulation's accuracy tables
+
     from turbobearing.post.subsync import subsynchronous
 
     t = r.time
     x, y = r[NOSE[0]], r[NOSE[1]]
-    k = np.minimum(np.floor(t / WINDOW).astype(int), max(int(round(t[-1] / WINDOW)) - 1, 0))
-    nw = k.max() + 1
-    p2p = np.array([2 * np.hypot(np.ptp(x[k == i]) / 2, np.ptp(y[k == i]) / 2) for i in range(nw)])
+    k = window_index(t, WINDOW)
+    p2p = window_p2p(k, x, y)
+    nw = p2p.size
     rings = [c for c, _ in r.channels if c.endswith("/ring.speed")]
     ring = np.array([r[rings[0]][k == i].mean() for i in range(nw)]) if rings else np.full(nw, np.nan)
     sub = subsynchronous(t, r["rotor/angle"], r["rotor/speed"], x, y, duration=WINDOW, overlap=0.0)
