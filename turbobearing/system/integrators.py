@@ -58,8 +58,9 @@ JAC_AGE = 3
 # The step end's defect counts on components the step relaxes more than this many times (hγ|J_ii|, see
 # ``_defect``): jeffcott-heavy from rest (hγ|J_ii| ~ 10⁶–10⁷ on journals and rings) takes 113 steps for
 # 50 ms with every journal force within 0.07 % of Radau at 1e-4, at thresholds 0 to 1000 alike, while the
-# whirling tc-ffrb at 55 krpm (rings ~10–15: an estimate from c/m ~ 10⁶ 1/s at 30 µs steps, not measured) took 324 steps for 10 ms without the defect, 326 with this
-# threshold, 427 with 10 and 493 with 0 (measured in a Python copy of the loop).
+# whirling tc-ffrb at 55 krpm (rings ~10–15, estimated from c/m ~ 10⁶ 1/s at 30 µs steps, not measured)
+# took 324 steps for 10 ms without the defect, 326 with this threshold, 427 with 10 and 493 with 0
+# (measured in a Python copy of the loop).
 SLAVED = 100.0
 
 
