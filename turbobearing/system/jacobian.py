@@ -50,18 +50,17 @@ def jacobian(t, y, f0, S, atol, rtol, bout, jac):
 
     # drive columns through the whole right-hand side (a prescribed drive's are zero: the right-hand side
     # takes angle and speed from the programme, not from y)
-    yp = y.copy()
-    fp = np.empty(N)
     controller = scal[SC_DRIVE] == DRIVE_CONTROLLER
-    for j in (2 * n, 2 * n + 1):
-        if not controller:
-            break
-        d = _fd_step(y, j, atol, rtol)
-        yp[j] = y[j] + d
-        rhs(t, yp, S, fp, bout)
-        for i in range(N):
-            jac[i, j] = (fp[i] - f0[i]) / d
-        yp[j] = y[j]
+    if controller:
+        yp = y.copy()
+        fp = np.empty(N)
+        for j in (2 * n, 2 * n + 1):
+            d = _fd_step(y, j, atol, rtol)
+            yp[j] = y[j] + d
+            rhs(t, yp, S, fp, bout)
+            for i in range(N):
+                jac[i, j] = (fp[i] - f0[i]) / d
+            yp[j] = y[j]
 
     # rotor block, exact; speed and acceleration as the right-hand side had them (dφ/dt, dΩ/dt)
     om = f0[2 * n]
