@@ -28,7 +28,7 @@ from turbobearing.film import outputs as o
 from turbobearing.film.contact import C_MU, asperity_torque
 from turbobearing.film.database_combined import H_CONTACT, H_EPS_CLAMP, H_FULL_SHEAR
 from turbobearing.film.dispatch import DATABASE, DIRECT, film_kernel
-from turbobearing.film.kinematics import TWO_PI, line_of_centres
+from turbobearing.film.kinematics import TWO_PI
 from turbobearing.film.short import supply_effect
 
 _EXTENSIVE = (o.FX, o.FY, o.T_INNER, o.T_OUTER, o.Q_SIDE, o.Q_IN, o.POWER, o.F_CONTACT, o.MX, o.MY)
@@ -57,7 +57,7 @@ def grooved_film(model, groove_fraction, ex, ey, vex, vey, w_in, w_out, D, L, c,
     film_kernel(model, ex, ey, vex, vey, w_in, w_out, D, l_land, c, mu, p_s, prm, ws, out)
     if model == DATABASE and p_s > 0.0:
         dfx, dfy, dft, pmax, cav = supply_effect(ex, ey, vex, vey, w_in, w_out, D, l_land, c, mu, p_s, 0.999)
-        eps_true = line_of_centres(ex, ey, vex, vey, c)[0]
+        eps_true = out[o.EPS]  # the table's own line_of_centres at these kinematics
         eps = min(eps_true, 0.999)
         dt = -0.5 * c * eps * dft  # pressure torque on each member
         ds = 0.0  # shear torque on the inner member, the outer one takes -ds
