@@ -469,11 +469,7 @@ def rosw_work(y, t, t_end, h, S, atol, rtol, hmax, rec_dt, t_rec, rec_t, rec, bo
     tmp_f = np.empty(n)
     vq = S[S_VQ]
     force_tolerances(jac, atol, vq, tol)  # from a kept Jacobian (a fresh one is all zero: tol = atol)
-    slaved = False  # the step end's defect is checked where S names rates (pack_system(..., rates=True))
-    for i in range(n):
-        if vq[i] >= 0:
-            slaved = True
-            break
+    slaved = np.any(vq >= 0)  # the step end's defect is checked where S names rates (pack_system(..., rates=True))
     n_rec = 0
     rhs(t, y, S, f0, bout)
     # ∂f/∂t afresh at every call: a component's prescribed inputs change between calls
