@@ -48,16 +48,14 @@ def configure() -> Path | None:
     import numba
 
     package = Path(__file__).resolve().parent
-    if os.environ.get("NUMBA_CACHE_DIR"):
-        target = Path(os.environ["NUMBA_CACHE_DIR"]) / "turbobearing" / source_hash(package)
-    else:
-        root = cache_root() / "numba"
-        target = root / source_hash(package)
+    user_dir = os.environ.get("NUMBA_CACHE_DIR")
+    root = Path(user_dir) / "turbobearing" if user_dir else cache_root() / "numba"
+    target = root / source_hash(package)
     try:
         target.mkdir(parents=True, exist_ok=True)
     except OSError:
         return None  # numba falls back to __pycache__ next to the sources
-    if not os.environ.get("NUMBA_CACHE_DIR"):
+    if not user_dir:  # the user's own folder is theirs to prune
         numba.config.CACHE_DIR = str(target)
         _prune(root, target)
     _locate_package_functions(package, target)
